@@ -22,6 +22,9 @@ add_library(sandpile_engine STATIC
   measure/drop_measurement.cpp
   measure/drop_csv.cpp
   measure/slope_lines.cpp
+  measure/restitution.cpp
+  measure/energy_drift.cpp
+  measure/state_interpolation.cpp
 )
 target_include_directories(sandpile_engine PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(sandpile_engine PUBLIC Eigen3::Eigen GSL::gsl fmt::fmt tomlplusplus::tomlplusplus

@@ -23,6 +23,7 @@ sandpile_add_test(analysis_tests
 if(TARGET sandpile_analysis_db)
   sandpile_add_test(analysis_db_tests
     SOURCES
+      accuracy_test.cpp
       db_analyses_test.cpp
       db_end_to_end_test.cpp
       db_statistics_test.cpp

@@ -11,6 +11,7 @@ sandpile_add_test(test_engine
     test_sizes.cpp
     test_measure.cpp
     test_sleeping.cpp
+    test_probe_measures.cpp
   LIBS sandpile_engine
   LABELS engine)
 
