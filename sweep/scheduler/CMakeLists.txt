@@ -6,11 +6,13 @@ add_library(sandpile_scheduler STATIC
   mpi_farm.cpp
   mpi_messages.cpp
   owner_id.cpp
+  probe_executor.cpp
   progress.cpp
   run_checkpoint.cpp
   run_executor.cpp
   run_results.cpp
   scheduler.cpp
+  step_results.cpp
   stop_signal.cpp
   sweep_context.cpp
   worker_pool.cpp)

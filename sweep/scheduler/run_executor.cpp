@@ -13,8 +13,10 @@
 #include "engine/protocol/instability.hpp"
 #include "engine/protocol/runner.hpp"
 #include "engine/scene/scene_error.hpp"
+#include "sweep/scheduler/probe_executor.hpp"
 #include "sweep/scheduler/run_checkpoint.hpp"
 #include "sweep/scheduler/run_results.hpp"
+#include "sweep/scheduler/step_results.hpp"
 
 namespace sandpile::scheduler {
 
@@ -84,6 +86,8 @@ class DropLoop {
       } else {
         outcome.kind = OutcomeKind::finished;
         outcome.results = summarise_run(drops_);
+        const auto step = step_results(plan_.scene, runner_->dt());
+        outcome.results.insert(outcome.results.end(), step.begin(), step.end());
       }
     } catch (const InstabilityError& e) {
       outcome.kind = OutcomeKind::failed;
@@ -149,6 +153,8 @@ class DropLoop {
 RunOutcome execute_run(const sweep::RunPlan& plan, const ExecutorOptions& options,
                        std::optional<std::span<const std::byte>> checkpoint, RunSink& sink,
                        const std::function<bool()>& stop_requested) {
+  // Explicit bodies (no drops) are an accuracy probe: probe_executor.cpp.
+  if (!plan.scene.drops()) return execute_probe(plan, sink, stop_requested);
   return DropLoop(plan, options, sink).run(checkpoint, stop_requested);
 }
 

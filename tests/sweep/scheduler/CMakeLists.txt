@@ -4,6 +4,7 @@ sandpile_add_test(test_scheduler
     scheduler_test_support.cpp
     test_run_checkpoint.cpp
     test_run_executor.cpp
+    test_probe_executor.cpp
     test_sweep_process.cpp
     test_kill_resume.cpp
     test_shard_mpi.cpp
