@@ -15,6 +15,7 @@ add_library(sandpile_analysis STATIC
   power_law_report.cpp
   replicates.cpp
   shape.cpp
+  trajectory_error.cpp
   waiting_times.cpp
   cli/analyze_command.cpp
   cli/avalanches_command.cpp

@@ -1,6 +1,9 @@
 # analysis/db: the analyses that read a result database (slope, shape, mass, avalanches from
 # runs). A separate target because it links the store, which the top level adds after analysis/.
 add_library(sandpile_analysis_db STATIC
+  accuracy_command.cpp
+  accuracy_source.cpp
+  accuracy_table.cpp
   analysis_record.cpp
   avalanche_source.cpp
   db_command.cpp

@@ -9,6 +9,7 @@ namespace sandpile::analysis::db {
 void register_slope_command(CLI::App& analyze, AnalyzeIo io);
 void register_shape_command(CLI::App& analyze, AnalyzeIo io);
 void register_mass_command(CLI::App& analyze, AnalyzeIo io);
+void register_accuracy_command(CLI::App& analyze, AnalyzeIo io);
 
 // The store-backed source of `analyze avalanches RESULTS.sqlite`.
 AnalysisDatabase avalanche_database();
