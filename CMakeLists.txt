@@ -56,6 +56,8 @@ endforeach()
 if(EXISTS ${CMAKE_SOURCE_DIR}/analysis/db/CMakeLists.txt)
   add_subdirectory(analysis/db)
 endif()
+# `sandpile reproduce` (the paper figure by figure) builds on all of the above.
+add_subdirectory(analysis/reproduce)
 
 if(SANDPILE_TESTS)
   enable_testing()

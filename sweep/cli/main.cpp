@@ -2,6 +2,7 @@
 #include <fmt/format.h>
 #include <CLI/CLI.hpp>
 
+#include "analysis/reproduce/reproduce_command.hpp"
 #include "engine/render/font_caches.hpp"
 #include "sweep/cli/commands.hpp"
 #ifdef SANDPILE_HAVE_ANALYSIS_DB
@@ -21,6 +22,7 @@ int main(int argc, char** argv) {
   sandpile::cli::register_check_command(app);
   sandpile::cli::register_run_command(app);
   sandpile::cli::register_store_commands(app);
+  sandpile::reproduce::register_reproduce_command(app);
 #ifdef SANDPILE_HAVE_ANALYSIS_DB
   sandpile::analysis::db::register_analyze_with_database(app);
 #elif defined(SANDPILE_HAVE_ANALYSIS)

@@ -30,3 +30,15 @@ if(TARGET sandpile_analysis_db)
     LIBS sandpile_analysis_db
     LABELS analysis)
 endif()
+
+# `sandpile reproduce` (analysis/reproduce): agreement rules, the figure table against the study
+# files of studies/paper, and a tiny reproduction whose report regenerates identically.
+if(TARGET sandpile_reproduce)
+  sandpile_add_test(reproduce_tests
+    SOURCES
+      reproduce/agreement_test.cpp
+      reproduce/figure_registry_test.cpp
+      reproduce/report_test.cpp
+    LIBS sandpile_reproduce
+    LABELS analysis)
+endif()

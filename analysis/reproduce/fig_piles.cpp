@@ -1,0 +1,205 @@
+// Fig. 2 (snapshots of piles of composite and round grains) and Fig. 3 (the slope against the
+// number of grains dropped): whether Φ of composite grains is the same at both sizes and
+// independent of N, and whether the slope of round grains falls as the pile grows.
+#include <algorithm>
+#include <cmath>
+#include <span>
+
+#include <fmt/format.h>
+
+#include "analysis/db/slope_ensemble.hpp"
+#include "analysis/reproduce/figure_sections.hpp"
+#include "engine/render/pile_picture.hpp"
+#include "sweep/store/schema.hpp"
+#include "sweep/store/snapshot_codec.hpp"
+#include "sweep/store/statement.hpp"
+
+namespace sandpile::reproduce {
+namespace {
+
+using analysis::db::EnsembleSlope;
+using analysis::db::SeriesSlope;
+
+constexpr double paper_slope_deg = 21.0, paper_slope_half_digit = 0.5;  // "Φ ≈ 21°", section 3.1
+
+bool is_round(const std::string& model) {
+  return model == "disk";
+}
+
+double set_error(const EnsembleSlope& s) {
+  return s.runs > 1 ? s.seed_sem : s.within_sem;
+}
+
+}  // namespace
+
+FigureSection reproduce_fig2(const ReproduceContext& ctx, const std::vector<std::string>& studies) {
+  const std::string heading = "Fig. 2: snapshots of piles";
+  const PileSizes sizes = pile_sizes(ctx.variant);
+  if (!std::filesystem::exists(ctx.database))
+    return missing_section(FigureId::fig2, heading, "the database does not exist yet");
+  store::SqliteDb db = store::open_store_read_only(ctx.database);
+  std::string body =
+      "Stored pile states (the study's `snapshots`), drawn to scale by the cairo renderer with the "
+      "measured slope lines. Each picture is a state of the first seed's run of Fig. 3, so the "
+      "smaller pile is the larger one earlier in its growth, as dropping grains one at a time "
+      "makes it.\n\n| picture | grains | model | run | Φ at this drop [deg] "
+      "|\n|---|---|---|---|---|\n";
+  std::string images;
+  int drawn = 0;
+  for (const auto& study : studies) {
+    auto q = db.prepare(
+        "SELECT s.run_id, s.\"drop\", s.state, r.model, d.slope_deg FROM snapshots s "
+        "JOIN study_runs sr ON sr.run_id = s.run_id JOIN runs r ON r.id = s.run_id "
+        "LEFT JOIN drops d ON d.run_id = s.run_id AND d.\"drop\" = s.\"drop\" "
+        "WHERE sr.study = ?1 AND r.status = 'done' ORDER BY r.model, s.\"drop\", s.run_id");
+    q.bind_all(std::string_view(study));
+    while (q.step()) {
+      const std::string run = q.column_text(0), model = q.column_text(3);
+      const auto drop = q.column_int(1);
+      const bool round = is_round(model);
+      const bool wanted = round ? (drop == sizes.round_small || drop == sizes.round_large)
+                                : (drop == sizes.composite_small || drop == sizes.composite_large);
+      if (!wanted) continue;
+      const char letter = static_cast<char>('a' + drawn);
+      const std::string what = round ? "round grains with friction" : "composite grains, L/r = 4";
+      render::PictureOptions picture;
+      picture.width_px = 800;
+      picture.title = fmt::format("Fig. 2{}: {} {}", letter, drop, what);
+      const std::string name =
+          fmt::format("fig2{}-{}-N{}.png", letter, round ? "round" : "composite", drop);
+      std::filesystem::create_directories(ctx.figures_dir);
+      const PileSnapshot pile = store::decode_snapshot(q.column_blob(2));
+      if (const auto error = render::write_pile_picture(pile, ctx.figures_dir / name, picture)) {
+        images += fmt::format("*(picture {} not drawn: {})*\n\n", name, error->message);
+      } else {
+        images += fmt::format("![Fig. 2{}: {} {}]({})\n\n", letter, drop, what,
+                              ctx.link(ctx.figures_dir / name));
+      }
+      body += fmt::format("| 2{} | {} | {} | `{}` | {:.2f} |\n", letter, drop, what,
+                          run.substr(0, 12), q.column_double(4));
+      ++drawn;
+    }
+  }
+  if (drawn == 0)
+    return missing_section(FigureId::fig2, heading,
+                           "no snapshots of done runs at the Fig. 2 sizes in the database");
+  return {FigureId::fig2, heading, body + "\n" + images, {}};
+}
+
+namespace {
+
+// Φ up to drop n of every run of a set, after the same transient share: the slope of the pile
+// when it had n grains, with seeds as the ensemble.
+EnsembleSlope slope_at(const analysis::db::SlopeEnsembles& e, const analysis::db::ParameterSet& set,
+                       int n, std::size_t estimator) {
+  std::vector<SeriesSlope> runs;
+  for (std::size_t m : set.members) {
+    const auto& r = e.runs[m];
+    const auto count = std::min<std::size_t>(static_cast<std::size_t>(n), r.drop.size());
+    if (count < static_cast<std::size_t>(n)) continue;  // the run never reached n grains
+    runs.push_back(analysis::db::analyse_slope_series(std::span(r.drop).first(count),
+                                                      std::span(r.phi_deg[estimator]).first(count),
+                                                      transient_fraction));
+  }
+  return analysis::db::combine_seeds(runs);
+}
+
+std::string trend_text(const analysis::db::Trend& t) {
+  if (!std::isfinite(t.slope)) return "n/a";
+  return fmt::format("{:+.4f} ± {:.4f} deg/grain, 95 % {}", t.slope, t.error,
+                     interval_text(t.ci95, 4));
+}
+
+}  // namespace
+
+FigureSection reproduce_fig3(const ReproduceContext& ctx, const std::vector<std::string>& studies) {
+  const std::string heading = "Fig. 3: slope against the number of grains";
+  if (!std::filesystem::exists(ctx.database))
+    return missing_section(FigureId::fig3, heading, "the database does not exist yet");
+  auto reader = analysis::db::ResultsReader::open(ctx.database);
+  if (!reader) return missing_section(FigureId::fig3, heading, reader.error().message);
+  const StudyRuns selected = done_runs_of(*reader, studies);
+  if (selected.runs.empty())
+    return missing_section(FigureId::fig3, heading, "no done runs of its studies yet");
+  auto e = analysis::db::load_slope_ensembles(*reader, selected.runs, transient_fraction);
+  if (!e) return missing_section(FigureId::fig3, heading, e.error().message);
+  const PileSizes sizes = pile_sizes(ctx.variant);
+
+  FigureSection section{FigureId::fig3, heading, "", {}};
+  std::string& body = section.body;
+  body = fmt::format(
+      "Φ by Eq. 11–13 (`slope_deg`) and by a straight-line fit of the flank (`slope_fit_deg`), "
+      "after leaving out the first {:.0f} % of each run's drops. Errors are the standard error "
+      "over seeds (within-run blocking for one seed); dΦ/dN is the least-squares trend over the "
+      "same drops with its 95 % interval (t over seeds).\n\n"
+      "| model | N | seeds | Φ Eq. 13 [deg] | Φ line fit [deg] | dΦ/dN (Eq. 13) |\n"
+      "|---|---|---|---|---|---|\n",
+      100 * transient_fraction);
+  analysis::PlotSpec spec;
+  spec.title = "Slope against grains dropped (Fig. 3), Eq. 11-13";
+  spec.x_label = "grains dropped N";
+  spec.y_label = "slope Φ [deg]";
+  spec.caption = analysis::db::describe_source(ctx.database, [&] {
+    std::vector<std::string> ids;
+    for (const auto& r : selected.runs) ids.push_back(r.id);
+    return ids;
+  }());
+  for (std::size_t k = 0; k < e->sets.size(); ++k) {
+    const auto& set = e->sets[k];
+    const auto& first = e->first_run(set);
+    const bool round = is_round(first.model);
+    const std::string model = round ? "round grains" : "composite grains";
+    for (std::size_t m : set.members) {
+      const auto& r = e->runs[m];
+      analysis::LineSeries line;
+      if (m == set.members.front()) line.title = model;
+      for (std::size_t d = 0; d < r.drop.size(); ++d)
+        if (std::isfinite(r.phi_deg[0][d]))
+          line.x.push_back(r.drop[d]), line.y.push_back(r.phi_deg[0][d]);
+      spec.lines.push_back(std::move(line));
+    }
+    const EnsembleSlope& eq13 = set.stats[0];
+    const EnsembleSlope& fit = set.stats[1];
+    body += fmt::format("| {} | {} | {} | {} | {} | {} |\n", model, first.grains, eq13.runs,
+                        value_pm(eq13.mean, set_error(eq13), 2),
+                        value_pm(fit.mean, set_error(fit), 2), trend_text(eq13.trend));
+    const int small = round ? sizes.round_small : sizes.composite_small;
+    const EnsembleSlope at_small = slope_at(*e, set, small, 0);
+    const EnsembleSlope fit_small = slope_at(*e, set, small, 1);
+    if (!round) {
+      section.rows.push_back(
+          {fmt::format("Φ, composite grains L/r = 4, N = {}", small), "≈ 21°",
+           value_pm(at_small.mean, set_error(at_small), 2, "°"),
+           compare_value(at_small.mean, set_error(at_small), paper_slope_deg,
+                         paper_slope_half_digit),
+           fmt::format("mean over drops {}–{}, {} seed(s)", small / 2 + 1, small, at_small.runs)});
+      section.rows.push_back(
+          {fmt::format("Φ, composite grains L/r = 4, N = {}", first.grains), "≈ 21°",
+           value_pm(eq13.mean, set_error(eq13), 2, "°"),
+           compare_value(eq13.mean, set_error(eq13), paper_slope_deg, paper_slope_half_digit),
+           fmt::format("line fit of the flank: {}", value_pm(fit.mean, set_error(fit), 2, "°"))});
+      section.rows.push_back({"dΦ/dN, composite grains", "0 (Φ independent of N)",
+                              trend_text(eq13.trend), interval_contains(eq13.trend.ci95, 0.0),
+                              "criterion: the 95 % interval contains 0"});
+    } else {
+      section.rows.push_back(
+          {fmt::format("Φ, round grains with friction, N = {} and {}", small, first.grains),
+           "decreases as N grows",
+           fmt::format("{} → {}", value_pm(at_small.mean, set_error(at_small), 2, "°"),
+                       value_pm(eq13.mean, set_error(eq13), 2, "°")),
+           exceeds(at_small.mean, eq13.mean, std::hypot(set_error(at_small), set_error(eq13))),
+           "criterion: the smaller pile is steeper by more than 2σ"});
+      section.rows.push_back({"dΦ/dN, round grains", "< 0", trend_text(eq13.trend),
+                              interval_below(eq13.trend.ci95, 0.0),
+                              "criterion: the whole 95 % interval is below 0"});
+    }
+    body +=
+        fmt::format("| {} | {} | {} | {} | {} | {} |\n", model, small, at_small.runs,
+                    value_pm(at_small.mean, set_error(at_small), 2),
+                    value_pm(fit_small.mean, set_error(fit_small), 2), trend_text(at_small.trend));
+  }
+  body += "\n" + ctx.plot(spec, "fig3-slope-vs-n", "Fig. 3: slope against grains dropped") + "\n";
+  return section;
+}
+
+}  // namespace sandpile::reproduce

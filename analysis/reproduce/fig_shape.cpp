@@ -1,0 +1,260 @@
+// Fig. 10 (the shape value S against L/r, geometry alone, with the printed Eq. 17 against the
+// density rule computed from areas) and Fig. 11 (the slope against S on both branches, the
+// round-grain reference and the fitted a of Φ = a·S + b).
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+#include <fmt/format.h>
+
+#include "analysis/db/shape_fit.hpp"
+#include "analysis/db/slope_ensemble.hpp"
+#include "analysis/reproduce/figure_sections.hpp"
+#include "analysis/shape.hpp"
+
+namespace sandpile::reproduce {
+namespace {
+
+// Eq. 17 as printed, both branches (SPEC 8.4: the second is garbled), for the comparison.
+double printed_eq17_upper(double s, double s0) {
+  return (2 - s) * (2 - s) / ((2 - s0) * (2 - s0)) * (4 * s0 * s0 - 4 * s0 + 2) /
+         (4 * s * s - 4 * s + 2);
+}
+double printed_eq17_lower(double s, double s0) {
+  const double c = 12 * std::numbers::sqrt2 - 24, k = 15 - 10 * std::numbers::sqrt2;
+  return (4 * s * s - 16 * s0 * s0 + c * s0 + k) / (4 * s0 * s0 - 16 * s * s + c * s + k);
+}
+
+}  // namespace
+
+FigureSection reproduce_fig10(const ReproduceContext& ctx) {
+  using namespace analysis;
+  FigureSection section{FigureId::fig10, "Fig. 10: shape value against L/r", "", {}};
+  PlotSpec spec;
+  spec.title = "Shape value S against L/r (Fig. 10, Eq. 14-16)";
+  spec.x_label = "L/r";
+  spec.y_label = "shape value S";
+  spec.caption = "geometry alone: analysis/shape.hpp";
+  LineSeries lower{"L/r <= 9.657", {}, {}, {}, {}}, upper{"L/r >= 9.657", {}, {}, {}, {}};
+  for (int i = 0; i <= 380; ++i) {
+    const double a = 2.0 + 0.1 * i;
+    auto& line = a <= shape_peak_ratio ? lower : upper;
+    line.x.push_back(a), line.y.push_back(shape_value(a));
+  }
+  upper.x.insert(upper.x.begin(), shape_peak_ratio),
+      upper.y.insert(upper.y.begin(), shape_peak_value());
+  spec.lines = {lower, upper};
+  spec.points.push_back(
+      {"paper: S(2), S(4), S_m", {2.0, 4.0, shape_peak_ratio}, {0.172, 0.216, 0.2555}, {}});
+  section.body =
+      "S = 1 − R_min/R_max (Eq. 14–16) from the geometry of the five-disk grain; no runs.\n\n" +
+      ctx.plot(spec, "fig10-shape-value", "Fig. 10: shape value against L/r") + "\n\n";
+  struct Check {
+    std::string what, paper;
+    double paper_value, half_digit, ours;
+  };
+  for (const Check& c : {Check{"S(L/r = 2)", "0.172", 0.172, 5e-4, shape_value(2.0)},
+                         Check{"S(L/r = 4)", "0.216", 0.216, 5e-4, shape_value(4.0)},
+                         Check{"S_m, the largest S", "0.2555", 0.2555, 5e-5, shape_peak_value()},
+                         Check{"L/r of S_m", "9.66", 9.66, 5e-3, shape_peak_ratio}})
+    section.rows.push_back({c.what + " (Fig. 10)", c.paper, fmt::format("{:.5f}", c.ours),
+                            compare_value(c.ours, 0.0, c.paper_value, c.half_digit),
+                            "geometry, Eq. 14–16"});
+  // The density rule: the printed branches against ρ0·A(a0)/A(a) from the disk areas.
+  const double s16 = shape_value(16), s40 = shape_value(40), s4 = shape_value(4),
+               s25 = shape_value(2.5);
+  const double area_upper = density_for_constant_mass(1.0, 16, 40);
+  const double area_lower = density_for_constant_mass(1.0, 4, 2.5);
+  section.rows.push_back({"ρ/ρ0 for L/r = 40 keeping the mass of L/r = 16, Eq. 17 first branch",
+                          fmt::format("{:.4f} (printed formula)", printed_eq17_upper(s40, s16)),
+                          fmt::format("{:.4f} (disk areas)", area_upper),
+                          compare_value(area_upper, 0.0, printed_eq17_upper(s40, s16), 5e-5),
+                          "SPEC 8.4"});
+  section.rows.push_back({"ρ/ρ0 for L/r = 2.5 keeping the mass of L/r = 4, Eq. 17 second branch",
+                          fmt::format("{:.4f} (printed formula)", printed_eq17_lower(s25, s4)),
+                          fmt::format("{:.4f} (disk areas)", area_lower),
+                          compare_value(area_lower, 0.0, printed_eq17_lower(s25, s4), 5e-5),
+                          "the printed second branch is garbled (SPEC 8.4); we use the areas"});
+  return section;
+}
+
+namespace {
+
+double set_error(const analysis::db::EnsembleSlope& s) {
+  return s.runs > 1 ? s.seed_sem : s.within_sem;
+}
+
+std::string fit_text(const analysis::db::ShapeLine& line) {
+  if (!line.fit) return fmt::format("n/a ({} points: too few distinct S for a line)", line.points);
+  const auto& f = *line.fit;
+  return fmt::format(
+      "a = {:.1f} ± {:.1f}°, 95 % [{:.1f}, {:.1f}], b = {:.1f} ± {:.1f}°, χ²/dof "
+      "= {:.2f}, {} points",
+      f.slope, f.slope_error, f.slope_ci95.low, f.slope_ci95.high, f.intercept, f.intercept_error,
+      f.residual_sd * f.residual_sd, line.points);
+}
+
+Verdict fit_verdict(const analysis::db::ShapeLine& line) {
+  if (!line.fit) return Verdict::undetermined;
+  return compare_value(line.fit->slope, line.fit->slope_error, analysis::db::paper_shape_slope_deg,
+                       5.0);
+}
+
+}  // namespace
+
+FigureSection reproduce_fig11(const ReproduceContext& ctx,
+                              const std::vector<std::string>& studies) {
+  using namespace analysis;
+  const std::string heading = "Fig. 11: slope against the shape value";
+  if (!std::filesystem::exists(ctx.database))
+    return missing_section(FigureId::fig11, heading, "the database does not exist yet");
+  auto reader = db::ResultsReader::open(ctx.database);
+  if (!reader) return missing_section(FigureId::fig11, heading, reader.error().message);
+  const StudyRuns selected = done_runs_of(*reader, studies);
+  if (selected.runs.empty())
+    return missing_section(FigureId::fig11, heading, "no done runs of its studies yet");
+  auto e = db::load_slope_ensembles(*reader, selected.runs, transient_fraction);
+  if (!e) return missing_section(FigureId::fig11, heading, e.error().message);
+
+  FigureSection section{FigureId::fig11, heading, "", {}};
+  std::vector<db::ShapePoint> points;
+  double round_sum = 0, round_weight = 0;
+  std::string table = "| L/r | S | branch | seeds | Φ [deg] |\n|---|---|---|---|---|\n";
+  std::string skipped;
+  for (const auto& set : e->sets) {
+    const auto& first = e->first_run(set);
+    const auto& s = set.stats[0];
+    const double error = set_error(s);
+    if (!(std::isfinite(s.mean) && std::isfinite(error) && error > 0)) {
+      skipped +=
+          first.model == "disk"
+              ? std::string(" round grains (no error of Φ: too few drops or seeds);")
+              : fmt::format(" L/r = {:g} (no error of Φ: too few drops or seeds);", first.l_over_r);
+      continue;
+    }
+    if (first.model == "disk") {
+      round_sum += s.mean / (error * error), round_weight += 1 / (error * error);
+      table += fmt::format("| round | – | – | {} | {} |\n", s.runs, value_pm(s.mean, error, 2));
+      continue;
+    }
+    const db::ShapePoint p{first.l_over_r, shape_value(first.l_over_r), s.mean, error,
+                           shape_branch(first.l_over_r)};
+    points.push_back(p);
+    table += fmt::format("| {:g} | {:.4f} | {} | {} | {} |\n", p.l_over_r, p.shape,
+                         p.branch == ShapeBranch::lower ? "lower" : "upper", s.runs,
+                         value_pm(p.slope_deg, p.error_deg, 2));
+  }
+  const double round_mean = round_weight > 0 ? round_sum / round_weight : std::nan("");
+  const double round_error = round_weight > 0 ? 1 / std::sqrt(round_weight) : std::nan("");
+  const db::ShapeFits fits = db::fit_slope_against_shape(points);
+
+  // Where is Φ largest, and is the set at S_m below any other by more than 2σ?
+  const auto peak = std::find_if(points.begin(), points.end(), [](const db::ShapePoint& p) {
+    return std::fabs(p.l_over_r - shape_peak_ratio) < 1e-2;
+  });
+  const auto top = std::max_element(points.begin(), points.end(),
+                                    [](auto& a, auto& b) { return a.slope_deg < b.slope_deg; });
+  if (peak == points.end() || top == points.end()) {
+    section.rows.push_back({"Φ largest at S_m (L/r = 9.657)", "yes", "n/a (no set at S_m)",
+                            Verdict::undetermined, ""});
+  } else {
+    const Verdict above =
+        exceeds(top->slope_deg, peak->slope_deg, std::hypot(top->error_deg, peak->error_deg));
+    section.rows.push_back(
+        {"Φ largest at S_m (L/r = 9.657)", "yes",
+         fmt::format("Φ(S_m) = {}; largest: L/r = {:g}, {}",
+                     value_pm(peak->slope_deg, peak->error_deg, 2, "°"), top->l_over_r,
+                     value_pm(top->slope_deg, top->error_deg, 2, "°")),
+         above == Verdict::agree      ? Verdict::disagree
+         : above == Verdict::disagree ? Verdict::agree
+                                      : above,
+         "criterion: no other shape steeper by more than 2σ"});
+    int inside = 0;
+    for (const auto& p : points) {
+      const bool above_round =
+          !std::isfinite(round_mean) ||
+          exceeds(round_mean, p.slope_deg, std::hypot(round_error, p.error_deg)) != Verdict::agree;
+      const bool below_peak = exceeds(p.slope_deg, peak->slope_deg,
+                                      std::hypot(p.error_deg, peak->error_deg)) != Verdict::agree;
+      inside += above_round && below_peak;
+    }
+    section.rows.push_back({"composite slopes between the round-grain slope and Φ(S_m)", "yes",
+                            fmt::format("{} of {} shapes; round grains {}", inside, points.size(),
+                                        value_pm(round_mean, round_error, 2, "°")),
+                            !std::isfinite(round_mean)                  ? Verdict::undetermined
+                            : inside == static_cast<int>(points.size()) ? Verdict::agree
+                                                                        : Verdict::disagree,
+                            "criterion: every shape, within 2σ"});
+  }
+  section.rows.push_back({"a in Φ = a·S + b, both branches", "≈ 130°", fit_text(fits.combined),
+                          fit_verdict(fits.combined),
+                          "weights 1/se², scaled by χ²/dof; 130 read as ± 5"});
+  section.rows.push_back({"a in Φ = a·S + b, lower branch (L/r ≤ 9.657)", "≈ 130°",
+                          fit_text(fits.lower), fit_verdict(fits.lower), ""});
+  int in_range = 0;
+  double low = INFINITY, high = -INFINITY;
+  for (const auto& p : points) {
+    low = std::min(low, p.slope_deg), high = std::max(high, p.slope_deg);
+    const double margin = agreement_sigmas * std::hypot(p.error_deg, 0.5);  // "13°": δ = 0.5°
+    in_range += p.slope_deg >= 13.0 - margin && p.slope_deg <= 23.0 + margin;
+  }
+  section.rows.push_back(
+      {"mean slope over shapes", "13° … 23°",
+       points.empty() ? "n/a"
+                      : fmt::format("{:.1f}° … {:.1f}° ({} of {} shapes within 2σ of 13–23°)", low,
+                                    high, in_range, points.size()),
+       points.empty()                                ? Verdict::undetermined
+       : in_range == static_cast<int>(points.size()) ? Verdict::agree
+                                                     : Verdict::disagree,
+       "experiment ≈ 25° (Bretz et al.)"});
+
+  section.body = fmt::format(
+      "One point per shape: the mean over seeds of each run's Φ (Eq. 11–13) after the first "
+      "{:.0f} % of its drops, error the standard error over seeds (within-run blocking for one "
+      "seed). Every grain keeps the mass of the L/r = 4 grain. Weighted straight-line fits "
+      "Φ = a·S + b per branch and over both, covariance scaled by χ²/dof, Student-t "
+      "intervals.\n\n{}\n",
+      100 * transient_fraction, table);
+  if (!skipped.empty()) section.body += "Left out:" + skipped + "\n\n";
+  section.body += fmt::format("- both branches: {}\n- lower branch: {}\n- upper branch: {}\n\n",
+                              fit_text(fits.combined), fit_text(fits.lower), fit_text(fits.upper));
+  PlotSpec spec;
+  spec.title = "Slope against shape value (Fig. 11)";
+  spec.x_label = "shape value S";
+  spec.y_label = "slope Φ [deg]";
+  std::vector<std::string> ids;
+  for (const auto& r : selected.runs) ids.push_back(r.id);
+  spec.caption = db::describe_source(ctx.database, ids) + "; error bars: s.e. over seeds";
+  for (ShapeBranch branch : {ShapeBranch::lower, ShapeBranch::upper}) {
+    PointSeries series{branch == ShapeBranch::lower ? "L/r <= 9.657" : "L/r > 9.657", {}, {}, {}};
+    for (const auto& p : points)
+      if (p.branch == branch)
+        series.x.push_back(p.shape), series.y.push_back(p.slope_deg),
+            series.y_error.push_back(p.error_deg);
+    spec.points.push_back(std::move(series));
+  }
+  const double s_low = 0.0, s_high = shape_peak_value() + 0.01;
+  if (fits.combined.fit) {
+    LineSeries line{
+        fmt::format("fit, both branches: a = {:.0f}", fits.combined.fit->slope), {}, {}, {}, {}};
+    for (double s :
+         {points.empty() ? s_low
+                         : std::min_element(points.begin(), points.end(),
+                                            [](auto&a, auto&b) { return a.shape < b.shape; })
+                               ->shape,
+          s_high})
+      line.x.push_back(s), line.y.push_back(fits.combined.fit->predict(s));
+    spec.lines.push_back(line);
+  }
+  if (std::isfinite(round_mean))
+    spec.lines.push_back({"round grains",
+                          {s_low, s_high},
+                          {round_mean, round_mean},
+                          {round_mean - round_error, round_mean - round_error},
+                          {round_mean + round_error, round_mean + round_error}});
+  section.body +=
+      ctx.plot(spec, "fig11-slope-vs-shape", "Fig. 11: slope against shape value") + "\n";
+  return section;
+}
+
+}  // namespace sandpile::reproduce

@@ -1,0 +1,66 @@
+// What each figure's reproduction hands to the report: rows of the summary table (SPEC 7), a
+// section of text with its images, and the shared context they are computed in.
+#pragma once
+
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "analysis/db/analysis_record.hpp"
+#include "analysis/db/results_reader.hpp"
+#include "analysis/plot.hpp"
+#include "analysis/reproduce/agreement.hpp"
+#include "analysis/reproduce/figure_registry.hpp"
+
+namespace sandpile::reproduce {
+
+struct TableRow {
+  std::string quantity;
+  std::string paper;
+  std::string ours;
+  Verdict verdict = Verdict::undetermined;
+  std::string note;  // why, in a few words, or what limits the comparison
+};
+
+struct FigureSection {
+  FigureId id;
+  std::string heading;
+  std::string body;  // markdown, images included
+  std::vector<TableRow> rows;
+};
+
+struct ReproduceContext {
+  Variant variant = Variant::quick;
+  std::filesystem::path database;
+  std::filesystem::path report_dir;      // where REPORT*.md goes
+  std::filesystem::path figures_dir;     // report_dir / figures-<variant>
+  std::vector<std::string> study_names;  // per figure study file, filled when loaded
+  unsigned threads = 1;
+  std::size_t bootstrap_replicates = 1000;
+
+  // The image path as the report links it (relative to the report).
+  std::string link(const std::filesystem::path& image) const;
+  // Writes the plot as figures_dir/name.png (and its .svg, .dat, .gp); the markdown image line,
+  // or an explanation when gnuplot failed.
+  std::string plot(const analysis::PlotSpec& spec, const std::string& name,
+                   const std::string& alt) const;
+};
+
+// Selected done runs of some studies, in study order; studies without done runs are named.
+struct StudyRuns {
+  std::vector<analysis::db::RunRow> runs;
+  std::vector<std::string> missing;  // studies with no done run in the database
+};
+StudyRuns done_runs_of(analysis::db::ResultsReader& reader,
+                       const std::vector<std::string>& studies);
+
+// A figure section that could not be computed: its heading and the reason, no rows.
+FigureSection missing_section(FigureId id, const std::string& heading, const std::string& why);
+
+// Numbers as the report prints them: fixed digits so that the text is the same every time.
+// "21.3 ± 0.4°" (unit "°"), "21.3° (no error)", "n/a" for NaN.
+std::string value_pm(double value, double error, int digits, std::string_view unit = "");
+std::string interval_text(analysis::Interval ci95, int digits);  // "[−0.02, 0.01]"
+
+}  // namespace sandpile::reproduce

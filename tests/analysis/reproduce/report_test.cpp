@@ -1,0 +1,98 @@
+// A tiny reproduction through the real binary: a studies directory holding the CI form of
+// Fig. 11 with one composite shape and the round reference, 16 grains each, run, analysed and
+// reported; then reported again from the finished database without running, which must give
+// the same text byte for byte. And the report's markdown on hand-made sections.
+#include <cstdlib>
+#include <fstream>
+#include <iterator>
+#include <string>
+
+#include <fmt/format.h>
+#include <gtest/gtest.h>
+
+#include "../temp_dir.hpp"
+#include "analysis/reproduce/report_writer.hpp"
+
+namespace sandpile::reproduce {
+namespace {
+
+std::string read(const std::filesystem::path& file) {
+  std::ifstream in(file);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+void copy_with(const std::filesystem::path& from, const std::filesystem::path& to,
+               const std::vector<std::pair<std::string, std::string>>& replace) {
+  std::string text = read(from);
+  for (const auto& [a, b] : replace) {
+    const auto at = text.find(a);
+    ASSERT_NE(at, std::string::npos) << a << " in " << from;
+    text.replace(at, a.size(), b);
+  }
+  std::filesystem::create_directories(to.parent_path());
+  std::ofstream(to) << text;
+}
+
+TEST(Reproduce, TinyReportRegeneratesIdentically) {
+  analysis::testing::TempDir dir;
+  const std::filesystem::path src = SANDPILE_SOURCE_DIR "/studies/paper";
+  const auto studies = dir.path() / "paper";
+  std::filesystem::create_directories(studies / "scenes");
+  std::filesystem::copy_file(src / "scenes/composite_pile.toml",
+                             studies / "scenes/composite_pile.toml");
+  copy_with(src / "ci/fig11_shape.toml", studies / "ci/fig11_shape.toml",
+            {{"[2.5, 4, 12]", "[4]"}});
+  copy_with(src / "ci/fig11_round.toml", studies / "ci/fig11_round.toml", {});
+  const auto db = dir.path() / "tiny.sqlite";
+  const auto out = dir.path() / "out";
+  const std::string base = fmt::format(
+      "'{}' reproduce --ci --only fig10,fig11 --studies '{}' --db '{}' --out '{}' --threads 2 -q",
+      SANDPILE_BINARY, studies.string(), db.string(), out.string());
+  ASSERT_EQ(std::system(base.c_str()), 0) << base;
+  const std::string first = read(out / "REPORT-ci.md");
+  ASSERT_EQ(std::system((base + " --no-run").c_str()), 0);
+  EXPECT_EQ(read(out / "REPORT-ci.md"), first);
+  EXPECT_NE(first.find("| S(L/r = 4) (Fig. 10) | 0.216 | 0.21639 | yes |"), std::string::npos)
+      << first;
+  EXPECT_NE(first.find("Eq. 17 second branch | 1.5335 (printed formula) | 0.6250 (disk areas) | "
+                       "**no** |"),
+            std::string::npos);
+  EXPECT_NE(first.find("| `paper-ci-fig11` | "), std::string::npos);
+  EXPECT_NE(first.find("1 / 1 | 0 | 16 |"), std::string::npos) << "runs done, drops";
+  EXPECT_TRUE(std::filesystem::exists(out / "figures-ci/fig10-shape-value.png"));
+  EXPECT_TRUE(std::filesystem::exists(out / "figures-ci/fig11-slope-vs-shape.png"));
+}
+
+TEST(Reproduce, UnknownFigureIsRefusedBeforeAnythingRuns) {
+  analysis::testing::TempDir dir;
+  const auto db = dir.path() / "none.sqlite";
+  const std::string command =
+      fmt::format("'{}' reproduce --ci --only fig4 --studies '{}' --db '{}' -q 2>/dev/null",
+                  SANDPILE_BINARY, SANDPILE_SOURCE_DIR "/studies/paper", db.string());
+  EXPECT_NE(std::system(command.c_str()), 0);
+  EXPECT_FALSE(std::filesystem::exists(db));
+}
+
+TEST(ReportWriter, TableCellsEscapePipesAndCountVerdicts) {
+  ReportInputs in;
+  in.variant = Variant::quick;
+  in.command = "sandpile reproduce --quick";
+  in.database = "x.sqlite";
+  in.sweep_span_s = 12;
+  in.sections.push_back(
+      {FigureId::fig3,
+       "Fig. 3",
+       "body\n",
+       {{"a|b", "1", "2", Verdict::agree, ""}, {"c", "1", "3", Verdict::disagree, "n"}}});
+  const std::string md = report_markdown(in);
+  EXPECT_NE(md.find("| a\\|b | 1 | 2 | yes |  |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| c | 1 | 3 | **no** | n |"), std::string::npos);
+  EXPECT_NE(md.find("2 rows: 1 agree, 1 disagree, 0 undetermined"), std::string::npos);
+  EXPECT_NE(md.find("not the paper's regime"), std::string::npos);
+  EXPECT_EQ(report_markdown(in), md);
+  EXPECT_EQ(report_file_name(Variant::full), "REPORT.md");
+  EXPECT_EQ(figures_dir_name(Variant::ci), "figures-ci");
+}
+
+}  // namespace
+}  // namespace sandpile::reproduce
