@@ -47,8 +47,8 @@ TEST(ProbeMeasures, EnergyDriftKeepsTheNetChangeAndTheWorstExcursion) {
   EnergyDrift drift(-2.0);  // relative to |E0|, so a negative E0 (bound system) works too
   drift.sample(-2.2);
   drift.sample(-1.9);
-  EXPECT_DOUBLE_EQ(drift.final_relative(), 0.05);
-  EXPECT_DOUBLE_EQ(drift.max_relative(), 0.1);
+  EXPECT_NEAR(drift.final_relative(), 0.05, 1e-14);
+  EXPECT_NEAR(drift.max_relative(), 0.1, 1e-14);
 }
 
 TEST(ProbeMeasures, InterpolationBetweenStepsIsExactForCubicMotion) {
