@@ -26,10 +26,6 @@ bool is_round(const std::string& model) {
   return model == "disk";
 }
 
-double set_error(const EnsembleSlope& s) {
-  return s.runs > 1 ? s.seed_sem : s.within_sem;
-}
-
 }  // namespace
 
 FigureSection reproduce_fig2(const ReproduceContext& ctx, const std::vector<std::string>& studies) {
@@ -104,6 +100,33 @@ EnsembleSlope slope_at(const analysis::db::SlopeEnsembles& e, const analysis::db
   return analysis::db::combine_seeds(runs);
 }
 
+// Φ against N averaged over the seeds of a set, drop by drop, with a band of ± the standard
+// error over seeds: one line per model, however many seeds.
+analysis::LineSeries mean_over_seeds(const analysis::db::SlopeEnsembles& e,
+                                     const analysis::db::ParameterSet& set,
+                                     const std::string& model) {
+  analysis::LineSeries line;
+  line.title = set.members.size() > 1
+                   ? fmt::format("{}, mean of {} seeds ± s.e.", model, set.members.size())
+                   : model;
+  std::size_t longest = 0;
+  for (std::size_t m : set.members) longest = std::max(longest, e.runs[m].drop.size());
+  for (std::size_t d = 0; d < longest; ++d) {
+    double sum = 0, sum2 = 0, n = 0, drop = 0;
+    for (std::size_t m : set.members) {
+      const auto& r = e.runs[m];
+      if (d >= r.drop.size() || !std::isfinite(r.phi_deg[0][d])) continue;
+      sum += r.phi_deg[0][d], sum2 += r.phi_deg[0][d] * r.phi_deg[0][d], n += 1, drop = r.drop[d];
+    }
+    if (n == 0) continue;
+    const double mean = sum / n;
+    const double se = n > 1 ? std::sqrt(std::max(0.0, (sum2 - n * mean * mean) / (n - 1)) / n) : 0;
+    line.x.push_back(drop), line.y.push_back(mean);
+    line.y_low.push_back(mean - se), line.y_high.push_back(mean + se);
+  }
+  return line;
+}
+
 std::string trend_text(const analysis::db::Trend& t) {
   if (!std::isfinite(t.slope)) return "n/a";
   return fmt::format("{:+.4f} ± {:.4f} deg/grain, 95 % {}", t.slope, t.error,
@@ -129,8 +152,9 @@ FigureSection reproduce_fig3(const ReproduceContext& ctx, const std::vector<std:
   std::string& body = section.body;
   body = fmt::format(
       "Φ by Eq. 11–13 (`slope_deg`) and by a straight-line fit of the flank (`slope_fit_deg`), "
-      "after leaving out the first {:.0f} % of each run's drops. Errors are the standard error "
-      "over seeds (within-run blocking for one seed); dΦ/dN is the least-squares trend over the "
+      "after leaving out the first {:.0f} % of each run's drops. Errors are the larger of the "
+      "standard error over seeds and the within-run one (blocking); dΦ/dN is the least-squares "
+      "trend over the "
       "same drops with its 95 % interval (t over seeds).\n\n"
       "| model | N | seeds | Φ Eq. 13 [deg] | Φ line fit [deg] | dΦ/dN (Eq. 13) |\n"
       "|---|---|---|---|---|---|\n",
@@ -149,35 +173,28 @@ FigureSection reproduce_fig3(const ReproduceContext& ctx, const std::vector<std:
     const auto& first = e->first_run(set);
     const bool round = is_round(first.model);
     const std::string model = round ? "round grains" : "composite grains";
-    for (std::size_t m : set.members) {
-      const auto& r = e->runs[m];
-      analysis::LineSeries line;
-      if (m == set.members.front()) line.title = model;
-      for (std::size_t d = 0; d < r.drop.size(); ++d)
-        if (std::isfinite(r.phi_deg[0][d]))
-          line.x.push_back(r.drop[d]), line.y.push_back(r.phi_deg[0][d]);
-      spec.lines.push_back(std::move(line));
-    }
+    spec.lines.push_back(mean_over_seeds(*e, set, model));
     const EnsembleSlope& eq13 = set.stats[0];
     const EnsembleSlope& fit = set.stats[1];
     body += fmt::format("| {} | {} | {} | {} | {} | {} |\n", model, first.grains, eq13.runs,
-                        value_pm(eq13.mean, set_error(eq13), 2),
-                        value_pm(fit.mean, set_error(fit), 2), trend_text(eq13.trend));
+                        value_pm(eq13.mean, ensemble_error(eq13), 2),
+                        value_pm(fit.mean, ensemble_error(fit), 2), trend_text(eq13.trend));
     const int small = round ? sizes.round_small : sizes.composite_small;
     const EnsembleSlope at_small = slope_at(*e, set, small, 0);
     const EnsembleSlope fit_small = slope_at(*e, set, small, 1);
     if (!round) {
       section.rows.push_back(
           {fmt::format("Φ, composite grains L/r = 4, N = {}", small), "≈ 21°",
-           value_pm(at_small.mean, set_error(at_small), 2, "°"),
-           compare_value(at_small.mean, set_error(at_small), paper_slope_deg,
+           value_pm(at_small.mean, ensemble_error(at_small), 2, "°"),
+           compare_value(at_small.mean, ensemble_error(at_small), paper_slope_deg,
                          paper_slope_half_digit),
            fmt::format("mean over drops {}–{}, {} seed(s)", small / 2 + 1, small, at_small.runs)});
       section.rows.push_back(
           {fmt::format("Φ, composite grains L/r = 4, N = {}", first.grains), "≈ 21°",
-           value_pm(eq13.mean, set_error(eq13), 2, "°"),
-           compare_value(eq13.mean, set_error(eq13), paper_slope_deg, paper_slope_half_digit),
-           fmt::format("line fit of the flank: {}", value_pm(fit.mean, set_error(fit), 2, "°"))});
+           value_pm(eq13.mean, ensemble_error(eq13), 2, "°"),
+           compare_value(eq13.mean, ensemble_error(eq13), paper_slope_deg, paper_slope_half_digit),
+           fmt::format("line fit of the flank: {}",
+                       value_pm(fit.mean, ensemble_error(fit), 2, "°"))});
       section.rows.push_back({"dΦ/dN, composite grains", "0 (Φ independent of N)",
                               trend_text(eq13.trend), interval_contains(eq13.trend.ci95, 0.0),
                               "criterion: the 95 % interval contains 0"});
@@ -185,18 +202,19 @@ FigureSection reproduce_fig3(const ReproduceContext& ctx, const std::vector<std:
       section.rows.push_back(
           {fmt::format("Φ, round grains with friction, N = {} and {}", small, first.grains),
            "decreases as N grows",
-           fmt::format("{} → {}", value_pm(at_small.mean, set_error(at_small), 2, "°"),
-                       value_pm(eq13.mean, set_error(eq13), 2, "°")),
-           exceeds(at_small.mean, eq13.mean, std::hypot(set_error(at_small), set_error(eq13))),
+           fmt::format("{} → {}", value_pm(at_small.mean, ensemble_error(at_small), 2, "°"),
+                       value_pm(eq13.mean, ensemble_error(eq13), 2, "°")),
+           exceeds(at_small.mean, eq13.mean,
+                   std::hypot(ensemble_error(at_small), ensemble_error(eq13))),
            "criterion: the smaller pile is steeper by more than 2σ"});
       section.rows.push_back({"dΦ/dN, round grains", "< 0", trend_text(eq13.trend),
                               interval_below(eq13.trend.ci95, 0.0),
                               "criterion: the whole 95 % interval is below 0"});
     }
-    body +=
-        fmt::format("| {} | {} | {} | {} | {} | {} |\n", model, small, at_small.runs,
-                    value_pm(at_small.mean, set_error(at_small), 2),
-                    value_pm(fit_small.mean, set_error(fit_small), 2), trend_text(at_small.trend));
+    body += fmt::format("| {} | {} | {} | {} | {} | {} |\n", model, small, at_small.runs,
+                        value_pm(at_small.mean, ensemble_error(at_small), 2),
+                        value_pm(fit_small.mean, ensemble_error(fit_small), 2),
+                        trend_text(at_small.trend));
   }
   body += "\n" + ctx.plot(spec, "fig3-slope-vs-n", "Fig. 3: slope against grains dropped") + "\n";
   return section;

@@ -136,7 +136,7 @@ FigureSection reproduce_fig5_6(const ReproduceContext& ctx,
     missed.avalanches += counted.avalanches, missed.missed += counted.missed;
   }
   const auto mass = analysis::db::combine_seeds(masses);
-  const double mass_error = mass.runs > 1 ? mass.seed_sem : mass.within_sem;
+  const double mass_error = ensemble_error(mass);
   const double relative_sd = sd_sum / static_cast<double>(runs->size()) / mass.mean;
   const double cv = coefficient_of_variation(intervals);
   const double amount_cv = coefficient_of_variation(losses);

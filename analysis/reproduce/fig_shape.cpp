@@ -80,10 +80,6 @@ FigureSection reproduce_fig10(const ReproduceContext& ctx) {
 
 namespace {
 
-double set_error(const analysis::db::EnsembleSlope& s) {
-  return s.runs > 1 ? s.seed_sem : s.within_sem;
-}
-
 std::string fit_text(const analysis::db::ShapeLine& line) {
   if (!line.fit) return fmt::format("n/a ({} points: too few distinct S for a line)", line.points);
   const auto& f = *line.fit;
@@ -124,7 +120,7 @@ FigureSection reproduce_fig11(const ReproduceContext& ctx,
   for (const auto& set : e->sets) {
     const auto& first = e->first_run(set);
     const auto& s = set.stats[0];
-    const double error = set_error(s);
+    const double error = ensemble_error(s);
     if (!(std::isfinite(s.mean) && std::isfinite(error) && error > 0)) {
       skipped +=
           first.model == "disk"
@@ -189,7 +185,7 @@ FigureSection reproduce_fig11(const ReproduceContext& ctx,
   section.rows.push_back({"a in Φ = a·S + b, both branches", "≈ 130°", fit_text(fits.combined),
                           fit_verdict(fits.combined),
                           "weights 1/se², scaled by χ²/dof; 130 read as ± 5"});
-  section.rows.push_back({"a in Φ = a·S + b, lower branch (L/r ≤ 9.657)", "≈ 130°",
+  section.rows.push_back({"a in Φ = a·S + b, lower branch (L/r < 9.657)", "≈ 130°",
                           fit_text(fits.lower), fit_verdict(fits.lower), ""});
   int in_range = 0;
   double low = INFINITY, high = -INFINITY;
@@ -210,8 +206,9 @@ FigureSection reproduce_fig11(const ReproduceContext& ctx,
 
   section.body = fmt::format(
       "One point per shape: the mean over seeds of each run's Φ (Eq. 11–13) after the first "
-      "{:.0f} % of its drops, error the standard error over seeds (within-run blocking for one "
-      "seed). Every grain keeps the mass of the L/r = 4 grain. Weighted straight-line fits "
+      "{:.0f} % of its drops, error the larger of the standard error over seeds and the "
+      "within-run one (blocking). Every grain keeps the mass of the L/r = 4 grain. Weighted "
+      "straight-line fits "
       "Φ = a·S + b per branch and over both, covariance scaled by χ²/dof, Student-t "
       "intervals.\n\n{}\n",
       100 * transient_fraction, table);
@@ -226,7 +223,11 @@ FigureSection reproduce_fig11(const ReproduceContext& ctx,
   for (const auto& r : selected.runs) ids.push_back(r.id);
   spec.caption = db::describe_source(ctx.database, ids) + "; error bars: s.e. over seeds";
   for (ShapeBranch branch : {ShapeBranch::lower, ShapeBranch::upper}) {
-    PointSeries series{branch == ShapeBranch::lower ? "L/r <= 9.657" : "L/r > 9.657", {}, {}, {}};
+    PointSeries series{
+        branch == ShapeBranch::lower ? "lower branch, L/r < 9.657" : "upper branch, L/r >= 9.657",
+        {},
+        {},
+        {}};
     for (const auto& p : points)
       if (p.branch == branch)
         series.x.push_back(p.shape), series.y.push_back(p.slope_deg),

@@ -90,6 +90,7 @@ void run(const Options& o) {
                                          : std::max(1u, std::thread::hardware_concurrency());
   SweepOutcome outcome;
   if (!o.no_run) {
+    if (db.has_parent_path()) std::filesystem::create_directories(db.parent_path());
     SweepOptions sweep{db, static_cast<int>(threads), o.quiet, "unknown"};
 #ifdef SANDPILE_VERSION
     sweep.code_version = SANDPILE_VERSION;
