@@ -100,8 +100,10 @@ void print_pile_family(std::FILE* out, const AccuracyTable& t, const AccuracyFam
   for (std::size_t r : f.rows) {
     const AccuracyRow& row = t.rows[r];
     const std::string diff = row.reference ? std::string("ref")
-                                           : fmt::format("{:+.3f} ± {}", row.slope_diff_deg,
-                                                         value(row.slope_diff_sem_deg, "{:.3f}"));
+                             : std::isfinite(row.slope_diff_deg)
+                                 ? fmt::format("{:+.3f} ± {}", row.slope_diff_deg,
+                                               value(row.slope_diff_sem_deg, "{:.3f}"))
+                                 : std::string("-");
     fmt::print(out, "  {:<8} {:>8} {:>4}  {:>8.3f} {:>7}  {:>16} {:>8} {:>9.1f}  {}\n",
                row.settings.integrator, steps_text(row.settings), row.runs.size(), row.slope_deg,
                value(row.slope_seed_sd_deg, "{:.3f}"), diff,
@@ -112,8 +114,8 @@ void print_pile_family(std::FILE* out, const AccuracyTable& t, const AccuracyFam
 
 void print_table(std::FILE* out, const DatabaseOptions& o, const AccuracyTable& t,
                  std::size_t runs) {
-  fmt::print(out, "Accuracy against cost: {}, {} runs in {} families\n", o.database, runs,
-             t.families.size());
+  fmt::print(out, "Accuracy against cost: {}, {} runs in {} families (per study)\n", o.database,
+             runs, t.families.size());
   fmt::print(out, "{}\n", reference_rule);
   fmt::print(out,
              "t_c/dt: contact time over the step actually used (* capped by 0.8 × the "
@@ -181,17 +183,40 @@ std::map<AccuracyKind, PlotSpec> plots(const AccuracyTable& t, const std::string
   return specs;
 }
 
+// Without --study or --run, each study of the file is its own table (a run in two studies is
+// in both): a threshold study must not take the finest step of a step sweep as its reference.
+void build(const DatabaseOptions& o, const AnalyzeIo& io, Selection& selection,
+           AccuracyTable& table, std::vector<AccuracyRun>& runs) {
+  std::vector<std::pair<std::string, std::vector<RunRow>>> parts;
+  if (o.study.empty() && o.runs.empty()) {
+    auto studies = studies_with_done_runs(o.database);
+    if (!studies) cli::fail(io, "accuracy", studies.error());
+    for (const std::string& study : *studies) {
+      auto rows = selection.reader.select_runs({study, {}});
+      if (!rows) cli::fail(io, "accuracy", rows.error());
+      parts.emplace_back(fmt::format("study '{}': ", study), std::move(*rows));
+    }
+  }
+  if (parts.empty()) parts.emplace_back(std::string(), selection.runs);
+  for (auto& [label, rows] : parts) {
+    auto part_runs = load_accuracy_runs(o.database, rows);
+    if (!part_runs) cli::fail(io, "accuracy", part_runs.error());
+    auto part = accuracy_table(*part_runs);
+    if (!part) cli::fail(io, "accuracy", part.error());
+    append_table(table, runs, std::move(*part), std::move(*part_runs), label);
+  }
+}
+
 void run(const DatabaseOptions& o, const AnalyzeIo& io) {
   Selection selection = open_selection(o, io, "accuracy");
-  auto runs = load_accuracy_runs(o.database, selection.runs);
-  if (!runs) cli::fail(io, "accuracy", runs.error());
-  auto table = accuracy_table(*runs);
-  if (!table) cli::fail(io, "accuracy", table.error());
+  AccuracyTable table;
+  std::vector<AccuracyRun> runs;
+  build(o, io, selection, table, runs);
   const AnalysisIdentity identity{"accuracy", "{}", selection.run_ids()};
-  if (!o.json) print_table(io.out, o, *table, runs->size());
-  store_and_report(o, io, identity, result_json(*table, *runs));
+  if (!o.json) print_table(io.out, o, table, runs.size());
+  store_and_report(o, io, identity, result_json(table, runs));
   if (o.no_plot) return;
-  for (const auto& [kind, spec] : plots(*table, describe_source(o.database, identity.run_ids)))
+  for (const auto& [kind, spec] : plots(table, describe_source(o.database, identity.run_ids)))
     if (!spec.lines.empty())
       write_plot_or_fail(spec, plot_prefix(o, fmt::format("accuracy-{}", to_string(kind))), io,
                          "accuracy", o.json);

@@ -13,6 +13,20 @@
 
 namespace sandpile::analysis::db {
 
+Result<std::vector<std::string>> studies_with_done_runs(const std::filesystem::path& database) {
+  try {
+    store::SqliteDb db = store::open_store_read_only(database);
+    store::Statement s = db.prepare(
+        "SELECT DISTINCT sr.study FROM study_runs sr JOIN runs r ON r.id = sr.run_id "
+        "WHERE r.status = 'done' ORDER BY sr.study");
+    std::vector<std::string> names;
+    while (s.step()) names.push_back(s.column_text(0));
+    return names;
+  } catch (const store::StoreError& e) {
+    return AnalysisError{fmt::format("{}: {}", database.string(), e.what())};
+  }
+}
+
 Result<std::vector<AccuracyRun>> load_accuracy_runs(const std::filesystem::path& database,
                                                     const std::vector<RunRow>& runs) {
   try {

@@ -27,6 +27,10 @@ struct AccuracyRun {
   std::vector<PositionSample> samples;  // probes: the snapshots in instant order
 };
 
+// Names of the studies that have done runs, sorted: `analyze accuracy` forms families within
+// each study, so a step sweep and a threshold study in one file keep their own references.
+Result<std::vector<std::string>> studies_with_done_runs(const std::filesystem::path& database);
+
 Result<std::vector<AccuracyRun>> load_accuracy_runs(const std::filesystem::path& database,
                                                     const std::vector<RunRow>& runs);
 

@@ -281,4 +281,23 @@ Result<AccuracyTable> accuracy_table(const std::vector<AccuracyRun>& runs) {
   return table;
 }
 
+void append_table(AccuracyTable& into, std::vector<AccuracyRun>& into_runs, AccuracyTable part,
+                  std::vector<AccuracyRun> part_runs, const std::string& label) {
+  const std::size_t run_offset = into_runs.size(), row_offset = into.rows.size(),
+                    family_offset = into.families.size();
+  for (AccuracyRun& run : part_runs) into_runs.push_back(std::move(run));
+  for (AccuracyRow& row : part.rows) {
+    row.family += family_offset;
+    for (std::size_t& i : row.runs) i += run_offset;
+    into.rows.push_back(std::move(row));
+  }
+  for (AccuracyFamily& family : part.families) {
+    if (!label.empty()) family.description = label + family.description;
+    for (std::size_t& r : family.rows) r += row_offset;
+    family.reference_row += row_offset;
+    into.families.push_back(std::move(family));
+  }
+  for (std::string& note : part.notes) into.notes.push_back(label + note);
+}
+
 }  // namespace sandpile::analysis::db

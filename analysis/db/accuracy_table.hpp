@@ -70,4 +70,9 @@ struct AccuracyTable {
 // reference in instants or disks); a missing reference run of one seed is a note and NaN.
 Result<AccuracyTable> accuracy_table(const std::vector<AccuracyRun>& runs);
 
+// Appends the table of `part_runs` (one study) to `into`, whose rows index `into_runs`; the
+// part's families are described with `label` in front.
+void append_table(AccuracyTable& into, std::vector<AccuracyRun>& into_runs, AccuracyTable part,
+                  std::vector<AccuracyRun> part_runs, const std::string& label);
+
 }  // namespace sandpile::analysis::db

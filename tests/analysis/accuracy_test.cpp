@@ -162,7 +162,7 @@ TEST(AnalyzeAccuracy, CommandPrintsTheTableWithTheReferenceMarked) {
   char buffer[4096];
   for (std::size_t n; (n = std::fread(buffer, 1, sizeof buffer, out)) > 0;) text.append(buffer, n);
   std::fclose(out), std::fclose(err);
-  EXPECT_NE(text.find("7 runs in 2 families"), std::string::npos) << text;
+  EXPECT_NE(text.find("7 runs in 2 families (per study)"), std::string::npos) << text;
   // The reference row of the probes, and the coarse row with its error.
   EXPECT_NE(text.find("gear6       160.0"), std::string::npos) << text;
   EXPECT_NE(text.find("3.000e-06"), std::string::npos) << text;
