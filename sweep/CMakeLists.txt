@@ -9,6 +9,7 @@ add_library(sandpile_cli STATIC
   cli/trajectory_writer.cpp
   cli/simulate_command.cpp
   cli/bench_command.cpp
+  cli/bench_sleeping.cpp
   cli/bench_scenes.cpp
   cli/lammps_peer.cpp
 )

@@ -88,9 +88,11 @@ void SleepState::on_contact(std::int32_t i, std::int32_t j, const ContactGeometr
   const auto sleeper = si ? i : j;
   const auto& gr =
       w.grains[static_cast<std::size_t>(w.disks.grain[static_cast<std::size_t>(sleeper)])];
-  // −normal_speed is the approach speed; the sleeping disk's own velocity is zero.
-  if (-g.normal_speed > params_.wake_speed_m_s ||
-      std::abs(f.normal) > params_.wake_force_factor * gr.mass_kg * gravity_)
+  // The sleeping disk's own velocity is zero, so normal_speed is the awake disk's: negative
+  // when it closes in, positive when it leaves.
+  if (std::abs(g.normal_speed) > params_.wake_speed_m_s ||
+      (params_.wake_force_factor > 0 &&
+       std::abs(f.normal) > params_.wake_force_factor * gr.mass_kg * gravity_))
     wake_request(sleeper, w);
 }
 

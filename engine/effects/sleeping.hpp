@@ -18,10 +18,13 @@ namespace sandpile {
 struct SleepParams {
   double sleep_speed_m_s = 2e-3;  // a grain whose disks are all slower than this …
   double sleep_time_s = 10e-3;    // … for this long falls asleep
-  double wake_speed_m_s =
-      5e-3;  // an awake disk approaching a sleeping one faster than this wakes it …
-  double wake_force_factor =
-      3;  // … as does a normal force above this × the sleeping grain's weight
+  // An awake disk closing on or leaving a sleeping one faster than this wakes it: an impact,
+  // or its support moving away.
+  double wake_speed_m_s = 5e-3;
+  // A normal force above this × the sleeping grain's weight wakes it too; 0 = off. Off by
+  // default: a resting grain deep in a heap carries many weights, so any factor would wake
+  // every sleeper under an awake grain.
+  double wake_force_factor = 0;
 };
 
 struct Sleeping {
@@ -50,7 +53,8 @@ class SleepState {
 
   std::int64_t wakes() const { return wakes_; }  // grains woken so far (diagnostics)
 
-  // The contact hook: an awake disk i hitting sleeping disk j (or the reverse) wakes j's grain.
+  // The contact hook: an awake disk i hitting or leaving sleeping disk j (or the reverse)
+  // wakes j's grain.
   void on_contact(std::int32_t i, std::int32_t j, const ContactGeometry& g, const PairForce& f,
                   const World& w);
   // Wakes the grains hit during this step; returns true if any woke.

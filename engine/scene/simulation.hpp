@@ -185,6 +185,12 @@ class Simulation final : public Runner {
     if constexpr (sleeping) {
       sleep_.grain_asleep() = in.vector<std::uint8_t>();
       sleep_.quiet_since() = in.vector<double>();
+      // A sleep speed of 0 means nothing may sleep: a state saved with sleeping on continues
+      // with every grain awake, which is how the sleeping benchmark compares the two.
+      if (config_.sleep.sleep_speed_m_s == 0) {
+        std::fill(sleep_.grain_asleep().begin(), sleep_.grain_asleep().end(), 0);
+        std::fill(sleep_.quiet_since().begin(), sleep_.quiet_since().end(), -1.0);
+      }
       sleep_.rebuild_lists(world_);
     }
     if (!in.done()) throw std::runtime_error("checkpoint: trailing bytes");

@@ -8,6 +8,7 @@
 
 #include "engine/protocol/runner.hpp"
 #include "sweep/cli/bench_scenes.hpp"
+#include "sweep/cli/bench_sleeping.hpp"
 #include "sweep/cli/commands.hpp"
 #include "sweep/cli/lammps_peer.hpp"
 
@@ -24,6 +25,7 @@ struct BenchOptions {
   std::string lammps_script;
   bool json = false;
   bool skip_heap = false;
+  SleepingBenchOptions sleeping;
 };
 
 struct BenchRow {
@@ -126,7 +128,22 @@ void register_bench_command(CLI::App& app) {
       "Also run LAMMPS through this run_bench.sh (e.g. ../shared/peers/lammps/run_bench.sh)");
   cmd->add_flag("--no-heap", o->skip_heap, "Skip the composite heap scene");
   cmd->add_flag("--json", o->json, "JSON output");
-  cmd->callback([o] {
+  auto* sleeping =
+      cmd->add_option("--sleeping", o->sleeping.grains,
+                      "Instead: grow a composite heap of N grains with sleeping, then compare "
+                      "further drops from it with sleeping and with every grain awake")
+          ->check(CLI::PositiveNumber);
+  cmd->add_option("--compare-drops", o->sleeping.compare_drops,
+                  "Drops compared after --sleeping's heap")
+      ->check(CLI::PositiveNumber)
+      ->needs(sleeping);
+  cmd->add_option("--seed", o->sleeping.seed, "Seed of --sleeping's heap")->needs(sleeping);
+  cmd->callback([o, sleeping] {
+    if (sleeping->count() > 0) {
+      o->sleeping.json = o->json;
+      run_sleeping_bench(o->sleeping);
+      return;
+    }
     std::vector<BenchRow> rows;
     for (auto n : o->disks) {
       run_box(*o, n, rows);

@@ -128,8 +128,11 @@ void run_drops(Runner& runner, const SimulateOptions& o) {
     std::fflush(out.f);
     if (k + 1 < n) snapshots.write(runner, &measure, false);
     if (!o.quiet && (k + 1) % 10 == 0)
-      fmt::print(stderr, "drop {}/{}: slope {:.2f}°, {} steps\n", k + 1, n, record.slope_deg,
-                 record.steps);
+      fmt::print(stderr,
+                 "drop {}/{}: slope {:.2f}°, {} steps, {:.0f} of {} disks awake on average\n",
+                 k + 1, n, record.slope_deg, record.steps,
+                 event.steps > 0 ? event.disk_steps / static_cast<double>(event.steps) : 0.0,
+                 runner.world().disks.size());
   }
   snapshots.write(runner, &measure, true);
 }

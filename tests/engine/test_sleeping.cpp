@@ -2,6 +2,7 @@
 // run with sleeping is still bit-identical.
 #include <gtest/gtest.h>
 
+#include "engine/effects/sleeping.hpp"
 #include "scene_fixtures.hpp"
 
 namespace sandpile {
@@ -71,6 +72,85 @@ TEST(Sleeping, ResumedRunWithSleepingIsBitIdentical) {
   for (int k = 0; k < 3; ++k) resumed->drop_one();
   EXPECT_EQ(resumed->world().disks.position, whole->world().disks.position);
   EXPECT_EQ(resumed->world().disks.velocity, whole->world().disks.velocity);
+}
+
+TEST(Sleeping, ASleepSpeedOfZeroIsTheSceneWithoutSleepingBitForBit) {
+  auto plain = make_runner(pile(0));
+  auto c = pile(effect_sleeping);
+  c.sleep.sleep_speed_m_s = 0;
+  auto never = make_runner(c);
+  for (int k = 0; k < 4; ++k) {
+    const auto a = plain->drop_one();
+    const auto b = never->drop_one();
+    EXPECT_EQ(a.steps, b.steps);
+    EXPECT_EQ(a.disk_steps, b.disk_steps);
+  }
+  EXPECT_EQ(plain->world().disks.position, never->world().disks.position);
+  EXPECT_EQ(plain->world().disks.velocity, never->world().disks.velocity);
+}
+
+TEST(Sleeping, RestoringWithASleepSpeedOfZeroWakesEveryGrain) {
+  auto c = pile(effect_sleeping);
+  auto run = make_runner(c);
+  for (int k = 0; k < 6; ++k) run->drop_one();
+  run->advance(20000);
+  ASSERT_GT(frozen_disks(run->world()), run->world().disks.size() / 2);
+  c.sleep.sleep_speed_m_s = 0;
+  auto awake = make_runner(c);
+  awake->restore(run->checkpoint());
+  const auto ev = awake->drop_one();
+  EXPECT_DOUBLE_EQ(ev.disk_steps, static_cast<double>(ev.steps) * awake->world().disks.size());
+}
+
+// The wake rule on one contact: grain 1 sleeps, a disk of grain 0 touches one of its disks.
+class WakeRule : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    auto run = make_runner(pile(effect_sleeping));
+    for (int k = 0; k < 2; ++k) run->drop_one();
+    world_ = run->world();
+    state_.grow(world_);
+    state_.grain_asleep()[1] = 1;
+    state_.rebuild_lists(world_);
+  }
+  bool wakes(double normal_speed, double normal_force) {
+    const auto i = world_.grains[0].first_disk, j = world_.grains[1].first_disk;
+    const ContactGeometry g{{0, 1}, 1e-6, normal_speed, 1e-6, 0};
+    state_.on_contact(i, j, g, PairForce{normal_force, 0}, world_);
+    state_.apply_wakes(world_);
+    return state_.grain_asleep()[1] == 0;
+  }
+  SleepParams params_;
+  World world_;
+  SleepState state_{params_, 9.81};
+};
+
+TEST_F(WakeRule, AnImpactWakesTheSleeper) {
+  EXPECT_TRUE(wakes(-2 * params_.wake_speed_m_s, 0));
+}
+
+TEST_F(WakeRule, ItsSupportMovingAwayWakesTheSleeper) {
+  EXPECT_TRUE(wakes(2 * params_.wake_speed_m_s, 0));
+}
+
+TEST_F(WakeRule, ASlowTouchLeavesItAsleep) {
+  EXPECT_FALSE(wakes(0.5 * params_.wake_speed_m_s, 0));
+}
+
+// Deep in a heap a resting grain carries many times its weight, so by default load alone
+// must not wake it.
+TEST_F(WakeRule, LoadAloneDoesNotWakeItByDefault) {
+  EXPECT_FALSE(wakes(0, 1.0));
+}
+
+TEST_F(WakeRule, AWakeForceFactorWakesItUnderLoad) {
+  state_ = SleepState(SleepParams{.wake_force_factor = 3}, 9.81);
+  state_.grow(world_);
+  state_.grain_asleep()[1] = 1;
+  state_.rebuild_lists(world_);
+  const double weight = world_.grains[1].mass_kg * 9.81;
+  EXPECT_FALSE(wakes(0, 2 * weight));
+  EXPECT_TRUE(wakes(0, 4 * weight));
 }
 
 }  // namespace

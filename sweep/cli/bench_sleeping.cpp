@@ -1,0 +1,95 @@
+#include "sweep/cli/bench_sleeping.hpp"
+
+#include <fmt/format.h>
+
+#include <chrono>
+#include <cstdio>
+#include <vector>
+
+#include "engine/protocol/runner.hpp"
+#include "sweep/cli/bench_scenes.hpp"
+
+namespace sandpile::cli {
+
+namespace {
+
+struct DropsCost {
+  std::int64_t drops = 0;
+  double wall_s = 0;       // engine wall time of the drops
+  double simulated_s = 0;  // simulated time they took to settle
+  double disk_steps = 0;   // Σ disks integrated per step
+  std::int64_t steps = 0;
+  double per_drop() const { return wall_s / static_cast<double>(drops); }
+  double per_simulated_s() const { return wall_s / simulated_s; }
+  double mean_awake() const { return disk_steps / static_cast<double>(steps); }
+};
+
+DropsCost run_drops(Runner& runner, std::int64_t drops, bool progress) {
+  DropsCost c;
+  for (std::int64_t k = 0; k < drops; ++k) {
+    const DropEvent ev = runner.drop_one();
+    c.drops += 1;
+    c.wall_s += ev.wall_s;
+    c.simulated_s += static_cast<double>(ev.steps) * runner.dt();
+    c.disk_steps += ev.disk_steps;
+    c.steps += ev.steps;
+    if (progress && (k + 1) % 50 == 0)
+      fmt::print(stderr, "bench --sleeping: {} grains in {:.0f} s\n", k + 1, c.wall_s);
+  }
+  return c;
+}
+
+SceneConfig sleeping_heap(const SleepingBenchOptions& o, double sleep_speed) {
+  SceneConfig c = heap_scene(o.grains + o.compare_drops, o.seed, "gear6");
+  c.source = "bench:sleeping-heap";
+  c.effects |= effect_sleeping;
+  if (sleep_speed >= 0) c.sleep.sleep_speed_m_s = sleep_speed;
+  return c;
+}
+
+}  // namespace
+
+void run_sleeping_bench(const SleepingBenchOptions& o) {
+  const SceneConfig with_sleep = sleeping_heap(o, -1);
+  auto grower = make_runner(with_sleep);
+  const DropsCost grow = run_drops(*grower, o.grains, !o.json);
+  const std::vector<std::byte> state = grower->checkpoint();
+  const auto disks = grower->world().disks.size();
+
+  // The same state continued twice; a sleep speed of 0 wakes every grain on restore.
+  auto asleep = make_runner(with_sleep);
+  asleep->restore(state);
+  const DropsCost sleeping = run_drops(*asleep, o.compare_drops, false);
+  auto awake = make_runner(sleeping_heap(o, 0));
+  awake->restore(state);
+  const DropsCost all_awake = run_drops(*awake, o.compare_drops, false);
+
+  const double per_s_ratio = all_awake.per_simulated_s() / sleeping.per_simulated_s();
+  const double per_drop_ratio = all_awake.per_drop() / sleeping.per_drop();
+  if (o.json) {
+    fmt::print(
+        "{{\"grains\": {}, \"disks\": {}, \"grow_wall_s\": {:.3f}, \"grow_simulated_s\": {:.4f}, "
+        "\"compare_drops\": {}, \"sleeping_wall_per_drop_s\": {:.4f}, "
+        "\"awake_wall_per_drop_s\": {:.4f}, \"sleeping_wall_per_simulated_s\": {:.4f}, "
+        "\"awake_wall_per_simulated_s\": {:.4f}, \"sleeping_mean_awake_disks\": {:.1f}, "
+        "\"speedup_per_simulated_s\": {:.2f}, \"speedup_per_drop\": {:.2f}}}\n",
+        o.grains, disks, grow.wall_s, grow.simulated_s, o.compare_drops, sleeping.per_drop(),
+        all_awake.per_drop(), sleeping.per_simulated_s(), all_awake.per_simulated_s(),
+        sleeping.mean_awake(), per_s_ratio, per_drop_ratio);
+    return;
+  }
+  fmt::print(
+      "composite heap, L/r = 4, seed {}: {} grains grown with sleeping in {:.1f} s "
+      "({:.1f} s simulated, {:.0f} of {} disks awake on average)\n",
+      o.seed, o.grains, grow.wall_s, grow.simulated_s, grow.mean_awake(), disks);
+  fmt::print("{} further drops from that state:\n", o.compare_drops);
+  fmt::print("  {:<12} {:>12} {:>22} {:>18}\n", "", "wall/drop s", "wall/simulated second",
+             "disks integrated");
+  for (const auto& [name, c] : {std::pair{"sleeping", sleeping}, std::pair{"all awake", all_awake}})
+    fmt::print("  {:<12} {:>12.3f} {:>22.2f} {:>18.1f}\n", name, c.per_drop(), c.per_simulated_s(),
+               c.mean_awake());
+  fmt::print("speed-up of sleeping: {:.2f}x per simulated second, {:.2f}x per drop\n", per_s_ratio,
+             per_drop_ratio);
+}
+
+}  // namespace sandpile::cli

@@ -1,0 +1,19 @@
+// `sandpile bench --sleeping N`: what sleeping buys on a real heap (issue 6). A composite pile
+// is grown to N grains with sleeping (the wall time of that is the headline figure), then the
+// same further drops are run from its state twice: with sleeping, and with every grain awake.
+#pragma once
+
+#include <cstdint>
+
+namespace sandpile::cli {
+
+struct SleepingBenchOptions {
+  std::int64_t grains = 300;  // heap size before the compared drops
+  std::int64_t compare_drops = 3;
+  std::uint64_t seed = 1;
+  bool json = false;
+};
+
+void run_sleeping_bench(const SleepingBenchOptions& o);
+
+}  // namespace sandpile::cli
