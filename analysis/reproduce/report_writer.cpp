@@ -38,6 +38,35 @@ std::string variant_caveat(Variant variant) {
   return "";
 }
 
+// The rows that disagree, said plainly, with what the evidence says about why.
+std::string disagreements(const ReportInputs& in) {
+  std::string list;
+  for (const auto& s : in.sections)
+    for (const auto& r : s.rows)
+      if (r.verdict == Verdict::disagree)
+        list += fmt::format("- {}: the paper says {}, we find {}{}.\n", r.quantity, r.paper, r.ours,
+                            r.note.empty() ? "" : fmt::format(" ({})", r.note));
+  if (list.empty()) return "\nNo row disagrees with the paper.\n";
+  std::string why;
+  switch (in.variant) {
+    case Variant::full:
+      why =
+          "Rows from the geometry (Fig. 10, Eq. 17) are exact; the others are measured at the "
+          "paper's sizes.";
+      break;
+    case Variant::quick:
+    case Variant::ci:
+      why =
+          "Except the geometry rows (Fig. 10, Eq. 17), which are exact and the same in every "
+          "variant, these are measured on piles far smaller than the paper's: small piles are "
+          "steeper and noisier, a small platform sheds single grains, and a few seeds give wide "
+          "errors. They are what small piles do, not evidence against the paper; the full "
+          "variant decides.";
+      break;
+  }
+  return fmt::format("\n### Where we disagree\n\n{}\n\n{}", why, list);
+}
+
 }  // namespace
 
 std::string report_file_name(Variant variant) {
@@ -88,6 +117,7 @@ std::string report_markdown(const ReportInputs& in) {
     for (const auto& r : s.rows)
       md += fmt::format("| {} | {} | {} | {} | {} |\n", cell(r.quantity), cell(r.paper),
                         cell(r.ours), verdict_text(r.verdict), cell(r.note));
+  md += disagreements(in);
 
   md +=
       "\n## Cost of the runs\n\nFrom the database (`runs.wall_s` of the done runs and the "

@@ -89,6 +89,8 @@ TEST(ReportWriter, TableCellsEscapePipesAndCountVerdicts) {
   EXPECT_NE(md.find("| c | 1 | 3 | **no** | n |"), std::string::npos);
   EXPECT_NE(md.find("2 rows: 1 agree, 1 disagree, 0 undetermined"), std::string::npos);
   EXPECT_NE(md.find("not the paper's regime"), std::string::npos);
+  EXPECT_NE(md.find("### Where we disagree"), std::string::npos);
+  EXPECT_NE(md.find("- c: the paper says 1, we find 3 (n).\n"), std::string::npos);
   EXPECT_EQ(report_markdown(in), md);
   EXPECT_EQ(report_file_name(Variant::full), "REPORT.md");
   EXPECT_EQ(figures_dir_name(Variant::ci), "figures-ci");
