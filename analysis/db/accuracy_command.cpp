@@ -80,6 +80,7 @@ std::string result_json(const AccuracyTable& t, const std::vector<AccuracyRun>& 
 }
 
 void print_probe_family(std::FILE* out, const AccuracyTable& t, const AccuracyFamily& f) {
+  const double reference_steps = t.rows[f.reference_row].settings.contact_steps;
   fmt::print(out, "  {:<8} {:>8} {:>4}  {:>11} {:>11} {:>12} {:>10} {:>9} {:>9}  {}\n", "integr.",
              "t_c/dt", "runs", "|e/e_a - 1|", "max|dE|/E0", "traj. [m]", "steps", "cpu [s]",
              "wall [s]", "settings");
@@ -90,7 +91,10 @@ void print_probe_family(std::FILE* out, const AccuracyTable& t, const AccuracyFa
                value(row.restitution_error), value(row.energy_drift),
                row.reference ? std::string("ref") : value(row.trajectory_error_m), row.steps,
                value(row.cpu_s, "{:.4f}"), row.wall_s, row.settings.overrides,
-               row.reference ? " (reference)" : "");
+               row.reference ? " (reference)"
+               : row.settings.contact_steps == reference_steps
+                   ? " (reference's step: traj. is no error estimate)"
+                   : "");
   }
 }
 
@@ -164,8 +168,13 @@ std::map<AccuracyKind, PlotSpec> plots(const AccuracyTable& t, const std::string
     spec.log_x = spec.log_y = true;
     std::map<std::string, LineSeries> curves;
     std::vector<std::string> order;
+    const double reference_steps = t.rows[f.reference_row].settings.contact_steps;
     for (std::size_t r : f.rows) {  // rows are by integrator, then coarse to fine
       const AccuracyRow& row = t.rows[r];
+      // At the reference's own step another integrator shares its contact-phase errors, so
+      // its distance from the reference is no error estimate: left out of the picture.
+      if (f.kind == AccuracyKind::trajectory && row.settings.contact_steps == reference_steps)
+        continue;
       const double err = row.primary_error(f.kind);
       if (!(err > 0) || !std::isfinite(err) || !(row.cost_s() > 0)) continue;
       auto [it, fresh] = curves.try_emplace(row.settings.integrator);
