@@ -147,27 +147,71 @@ TEST(AnalyzeAccuracy, FinestRunIsTheReferenceAndTheErrorsAreMeasuredAgainstIt) {
   EXPECT_EQ(table->families[capped.family].kind, AccuracyKind::slope);
 }
 
-TEST(AnalyzeAccuracy, CommandPrintsTheTableWithTheReferenceMarked) {
-  testing::TempDir dir;
-  const auto db = build_store(dir.path());
+std::string analyze_accuracy(const std::filesystem::path& db) {
   std::FILE* out = std::tmpfile();
   std::FILE* err = std::tmpfile();
   CLI::App app("sandpile");
   register_analyze_with_database(app, {out, err});
   const std::string path = db.string();
   const char* argv[] = {"sandpile", "analyze", "accuracy", path.c_str(), "--no-plot"};
-  ASSERT_NO_THROW(app.parse(5, argv));
+  EXPECT_NO_THROW(app.parse(5, argv));
   std::rewind(out);
   std::string text;
   char buffer[4096];
   for (std::size_t n; (n = std::fread(buffer, 1, sizeof buffer, out)) > 0;) text.append(buffer, n);
   std::fclose(out), std::fclose(err);
+  return text;
+}
+
+TEST(AnalyzeAccuracy, CommandPrintsTheTableWithTheReferenceMarked) {
+  testing::TempDir dir;
+  const std::string text = analyze_accuracy(build_store(dir.path()));
   EXPECT_NE(text.find("7 runs in 2 families (per study)"), std::string::npos) << text;
   // The reference row of the probes, and the coarse row with its error.
   EXPECT_NE(text.find("gear6       160.0"), std::string::npos) << text;
   EXPECT_NE(text.find("3.000e-06"), std::string::npos) << text;
   EXPECT_NE(text.find("31.2*"), std::string::npos) << text;
   EXPECT_NE(text.find("+0.750 ± 0.250"), std::string::npos) << text;
+}
+
+// A second study holds the capped pile runs and a set without sleeping at the same step: it is
+// its own family with that set as reference, although the first study's t_c/80 runs are finer.
+TEST(AnalyzeAccuracy, EachStudyKeepsItsOwnReference) {
+  testing::TempDir dir;
+  const auto db = build_store(dir.path());
+  {
+    store::ResultStore store(db);
+    std::vector<store::RunSpec> specs;
+    for (const auto& r : hand_made_runs())
+      if (r.spec.id.starts_with("s-31")) specs.push_back(r.spec);
+    std::vector<HandMadeRun> awake;
+    for (int seed : {1, 2}) {
+      HandMadeRun r;
+      r.spec.id = fmt::format("n-{}", seed);
+      r.spec.params_json = fmt::format(
+          R"({{"drop":{{"grains":100}},"scene":{{"effects":["contact","gravity","platform",)"
+          R"("springs"],"seed":{},"steps_per_contact":20}}}})",
+          seed);
+      r.spec.seed = seed, r.spec.model = "composite", r.spec.l_over_r = 4, r.spec.grains = 100;
+      r.results = {{"contact_steps", 31.25, "1"},
+                   {"dt_capped", 1, "1"},
+                   {"slope_mean_deg", seed == 1 ? 23.0 : 25.0, "deg"}};
+      specs.push_back(r.spec);
+      awake.push_back(r);
+    }
+    store.register_study("thresholds", "# hand made", specs);
+    while (auto claim = store.claim_next("thresholds", "test", std::chrono::seconds(60)))
+      for (const auto& r : awake)
+        if (r.spec.id == claim->run_id)
+          store.finish_run({claim->run_id, "test", {}, r.results, 90, "host", "test"});
+  }
+  const std::string text = analyze_accuracy(db);
+  EXPECT_NE(text.find("11 runs in 3 families (per study)"), std::string::npos) << text;
+  // In 'hand_made' the capped runs are still measured against t_c/80 …
+  EXPECT_NE(text.find("+0.750 ± 0.250"), std::string::npos) << text;
+  // … and in 'thresholds' against the runs without sleeping: (20.5 − 23, 22 − 25).
+  EXPECT_NE(text.find("study 'thresholds'"), std::string::npos) << text;
+  EXPECT_NE(text.find("-2.750 ± 0.250"), std::string::npos) << text;
 }
 
 }  // namespace
