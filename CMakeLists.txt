@@ -38,7 +38,8 @@ if(SANDPILE_SANITIZE)
 endif()
 
 # The model version enters every run id: bump it when a change alters results.
-set(SANDPILE_MODEL_VERSION 1)
+# 2: sleeping grains also wake when their support leaves; load no longer wakes them by default.
+set(SANDPILE_MODEL_VERSION 2)
 execute_process(COMMAND git describe --always --dirty WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
                 OUTPUT_VARIABLE SANDPILE_GIT_DESCRIBE OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
 if(NOT SANDPILE_GIT_DESCRIBE)
