@@ -90,10 +90,12 @@ std::string fit_text(const analysis::db::ShapeLine& line) {
       f.residual_sd * f.residual_sd, line.points);
 }
 
+// The fit's σ for the 2σ rule is the half-width of its Student-t 95 % interval over 1.96: with
+// three points (one degree of freedom) the standard error alone would claim far too much.
 Verdict fit_verdict(const analysis::db::ShapeLine& line) {
   if (!line.fit) return Verdict::undetermined;
-  return compare_value(line.fit->slope, line.fit->slope_error, analysis::db::paper_shape_slope_deg,
-                       5.0);
+  const double sigma = (line.fit->slope_ci95.high - line.fit->slope_ci95.low) / (2 * 1.96);
+  return compare_value(line.fit->slope, sigma, analysis::db::paper_shape_slope_deg, 5.0);
 }
 
 }  // namespace
@@ -182,9 +184,10 @@ FigureSection reproduce_fig11(const ReproduceContext& ctx,
                                                                         : Verdict::disagree,
                             "criterion: every shape, within 2σ"});
   }
-  section.rows.push_back({"a in Φ = a·S + b, both branches", "≈ 130°", fit_text(fits.combined),
-                          fit_verdict(fits.combined),
-                          "weights 1/se², scaled by χ²/dof; 130 read as ± 5"});
+  section.rows.push_back(
+      {"a in Φ = a·S + b, both branches", "≈ 130°", fit_text(fits.combined),
+       fit_verdict(fits.combined),
+       "weights 1/se², scaled by χ²/dof; σ = 95 % half-width / 1.96; 130 read as ± 5"});
   section.rows.push_back({"a in Φ = a·S + b, lower branch (L/r < 9.657)", "≈ 130°",
                           fit_text(fits.lower), fit_verdict(fits.lower), ""});
   int in_range = 0;
