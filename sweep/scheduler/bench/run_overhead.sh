@@ -7,6 +7,7 @@
 set -eu
 sandpile=${1:?usage: run_overhead.sh path/to/sandpile [scratch-dir]}
 dir=${2:-$(mktemp -d)}
+mkdir -p "$dir"
 here=$(dirname "$0")
 for study in overhead_study overhead_study_checkpointed; do
   for threads in 1 2; do
