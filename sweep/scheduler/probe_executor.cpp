@@ -67,7 +67,7 @@ struct Restitution {
   double pairs = 0;
 };
 
-// NaN when a pair is still in contact at the end (run.until too short for its collision).
+// Errors are NaN when a pair is still in contact at the end (run.until too short).
 Restitution restitution_of(const SceneConfig& scene, const DiskStates& before, const World& w) {
   Restitution r;
   const Disks& d = w.disks;
@@ -129,9 +129,6 @@ class Probe {
         sink_.save_snapshot(sample_at(instant, dt));
       }
       const double cpu = thread_cpu_s() - cpu_start;
-      const Restitution e = is_collision_probe(plan_.scene)
-                                ? restitution_of(plan_.scene, initial, runner_->world())
-                                : Restitution{};
       outcome.results = step_results(plan_.scene, dt);
       const double disks = static_cast<double>(runner_->world().disks.size());
       const double steps = static_cast<double>(runner_->steps());
@@ -146,13 +143,25 @@ class Probe {
                                  {"energy_final_J", energy.last(), "J"},
                                  {"energy_drift_rel", energy.final_relative(), "1"},
                                  {"energy_drift_max_rel", energy.max_relative(), "1"},
-                                 {"restitution_pairs", e.pairs, "1"},
-                                 {"restitution", e.measured, "1"},
-                                 {"restitution_analytic", e.analytic, "1"},
-                                 {"restitution_error_rel", e.error_mean, "1"},
-                                 {"restitution_error_abs_mean", e.error_abs_mean, "1"},
-                                 {"restitution_error_abs_max", e.error_abs_max, "1"},
                              });
+      // Only collision probes have a restitution; a pair that never met or is still in
+      // contact has none, and storing it as NULL would hide a run.until that is too short.
+      if (is_collision_probe(plan_.scene)) {
+        const Restitution e = restitution_of(plan_.scene, initial, runner_->world());
+        if (!std::isfinite(e.error_abs_max))
+          throw std::invalid_argument(fmt::format(
+              "a disk pair did not complete its collision by run.until = {} s; lengthen it",
+              until));
+        outcome.results.insert(outcome.results.end(),
+                               {
+                                   {"restitution_pairs", e.pairs, "1"},
+                                   {"restitution", e.measured, "1"},
+                                   {"restitution_analytic", e.analytic, "1"},
+                                   {"restitution_error_rel", e.error_mean, "1"},
+                                   {"restitution_error_abs_mean", e.error_abs_mean, "1"},
+                                   {"restitution_error_abs_max", e.error_abs_max, "1"},
+                               });
+      }
       outcome.kind = OutcomeKind::finished;
     } catch (const InstabilityError& e) {
       outcome.kind = OutcomeKind::failed;
