@@ -128,7 +128,14 @@ void run(const Options& o) {
   report.sweep_span_s = sweep_span_s(db, studies);
   report.code_versions = code_versions(db, studies);
   const auto file = out / report_file_name(variant);
-  std::ofstream(file) << report_markdown(report);
+  {
+    std::ofstream report_out(file);
+    report_out << report_markdown(report);
+    if (!report_out.good()) {
+      fmt::print(stderr, "sandpile reproduce: cannot write {}\n", file.string());
+      throw CLI::RuntimeError(1);
+    }
+  }
   const double took =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
   fmt::print(stderr, "sandpile reproduce: wrote {} ({}); this invocation took {:.0f} s\n",
