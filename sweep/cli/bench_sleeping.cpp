@@ -4,6 +4,7 @@
 
 #include <chrono>
 #include <cstdio>
+#include <optional>
 #include <vector>
 
 #include "engine/protocol/runner.hpp"
@@ -39,18 +40,19 @@ DropsCost run_drops(Runner& runner, std::int64_t drops, bool progress) {
   return c;
 }
 
-SceneConfig sleeping_heap(const SleepingBenchOptions& o, double sleep_speed) {
+// sleep_speed replaces the default sleep speed when given.
+SceneConfig sleeping_heap(const SleepingBenchOptions& o, std::optional<double> sleep_speed) {
   SceneConfig c = heap_scene(o.grains + o.compare_drops, o.seed, "gear6");
   c.source = "bench:sleeping-heap";
   c.effects |= effect_sleeping;
-  if (sleep_speed >= 0) c.sleep.sleep_speed_m_s = sleep_speed;
+  if (sleep_speed) c.sleep.sleep_speed_m_s = *sleep_speed;
   return c;
 }
 
 }  // namespace
 
 void run_sleeping_bench(const SleepingBenchOptions& o) {
-  const SceneConfig with_sleep = sleeping_heap(o, -1);
+  const SceneConfig with_sleep = sleeping_heap(o, std::nullopt);
   auto grower = make_runner(with_sleep);
   const DropsCost grow = run_drops(*grower, o.grains, !o.json);
   const std::vector<std::byte> state = grower->checkpoint();
