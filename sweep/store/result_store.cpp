@@ -15,13 +15,13 @@ namespace {
 // taken over must not write over the new owner's work.
 void require_lease(SqliteDb& db, std::string_view run_id, std::string_view owner,
                    std::string_view action) {
-  Statement lease = db.prepare("SELECT status, lease_owner FROM runs WHERE id = ?1");
-  lease.bind_all(run_id);
-  if (!lease.step()) {
+  ReusedStatement lease = db.reuse("SELECT status, lease_owner FROM runs WHERE id = ?1");
+  lease->bind_all(run_id);
+  if (!lease->step()) {
     throw_store_error(db.path(), fmt::format("cannot {} run {}: no such run", action, run_id));
   }
-  const std::string status = lease.column_text(0);
-  const std::optional<std::string> holder = lease.column_optional_text(1);
+  const std::string status = lease->column_text(0);
+  const std::optional<std::string> holder = lease->column_optional_text(1);
   if (status != "running" || holder != owner) {
     throw_store_error(db.path(),
                       fmt::format("cannot {} run {}: it is {} and leased to {}, not {}", action,
@@ -60,25 +60,25 @@ void ResultStore::register_study(std::string_view name, std::string_view study_t
                                  std::span<const RunSpec> runs, Clock::time_point now) {
   std::lock_guard lock(mutex_);
   Transaction transaction(db_);
-  db_.prepare(
+  db_.reuse(
          "INSERT INTO studies (name, study_text, created) VALUES (?1, ?2, ?3) "
          "ON CONFLICT (name) DO UPDATE SET study_text = excluded.study_text")
-      .bind_all(name, study_text, iso_utc(now))
+      ->bind_all(name, study_text, iso_utc(now))
       .run();
-  Statement insert_run = db_.prepare(
+  ReusedStatement insert_run = db_.reuse(
       "INSERT OR IGNORE INTO runs (id, study, params_json, seed, model, l_over_r, grains, spread, "
       "platform_length_m) VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9)");
-  Statement insert_member =
-      db_.prepare("INSERT OR IGNORE INTO study_runs (study, run_id, position) VALUES (?1, ?2, ?3)");
+  ReusedStatement insert_member =
+      db_.reuse("INSERT OR IGNORE INTO study_runs (study, run_id, position) VALUES (?1, ?2, ?3)");
   std::int64_t position = 0;
   for (const RunSpec& run : runs) {
-    insert_run.bind_all(run.id, name, run.params_json, run.seed, run.model, run.l_over_r,
-                        run.grains, run.spread, run.platform_length_m);
-    insert_run.run();
-    insert_run.reset();
-    insert_member.bind_all(name, run.id, position++);
-    insert_member.run();
-    insert_member.reset();
+    insert_run->bind_all(run.id, name, run.params_json, run.seed, run.model, run.l_over_r,
+                         run.grains, run.spread, run.platform_length_m);
+    insert_run->run();
+    insert_run->reset();
+    insert_member->bind_all(name, run.id, position++);
+    insert_member->run();
+    insert_member->reset();
   }
   transaction.commit();
 }
@@ -94,8 +94,9 @@ std::optional<Claim> ResultStore::claim_next(std::string_view study, std::string
   const Clock::time_point expires = now + lease;
   Transaction transaction(db_);
   // One statement under the write lock: the choice and the claim cannot be split by another
-  // process. `<=` lets a lease that ends exactly now be taken.
-  Statement claim = db_.prepare(
+  // process. `<=` lets a lease that ends exactly now be taken. study_runs_by_position lets the
+  // search walk the study in order and stop at the first open run, instead of sorting it.
+  ReusedStatement claim = db_.reuse(
       "UPDATE runs SET status = 'running', attempts = attempts + 1, lease_owner = ?1, "
       "lease_expires = ?2, started = ?3, error = NULL "
       "WHERE id = (SELECT r.id FROM study_runs sr JOIN runs r ON r.id = sr.run_id "
@@ -103,13 +104,13 @@ std::optional<Claim> ResultStore::claim_next(std::string_view study, std::string
       "                  (r.status = 'running' AND r.lease_expires <= ?5)) "
       "            ORDER BY sr.position, r.id LIMIT 1) "
       "RETURNING id, params_json, seed, attempts");
-  claim.bind_all(owner, unix_seconds(expires), iso_utc(now), study, unix_seconds(now), shard.count,
-                 shard.index);
+  claim->bind_all(owner, unix_seconds(expires), iso_utc(now), study, unix_seconds(now), shard.count,
+                  shard.index);
   std::optional<Claim> result;
-  if (claim.step()) {
-    result = Claim{claim.column_text(0), claim.column_text(1), claim.column_int(2),
-                   claim.column_int(3), expires};
-    claim.run();
+  if (claim->step()) {
+    result = Claim{claim->column_text(0), claim->column_text(1), claim->column_int(2),
+                   claim->column_int(3), expires};
+    claim->run();
   }
   transaction.commit();
   return result;
@@ -119,10 +120,10 @@ bool ResultStore::renew_lease(std::string_view run_id, std::string_view owner,
                               std::chrono::seconds lease, Clock::time_point now) {
   std::lock_guard lock(mutex_);
   Transaction transaction(db_);
-  db_.prepare(
+  db_.reuse(
          "UPDATE runs SET lease_expires = ?1 "
          "WHERE id = ?2 AND status = 'running' AND lease_owner = ?3")
-      .bind_all(unix_seconds(now + lease), run_id, owner)
+      ->bind_all(unix_seconds(now + lease), run_id, owner)
       .run();
   const bool renewed = db_.changes() == 1;
   transaction.commit();
@@ -133,10 +134,10 @@ void ResultStore::release_run(std::string_view run_id, std::string_view owner) {
   std::lock_guard lock(mutex_);
   Transaction transaction(db_);
   require_lease(db_, run_id, owner, "release");
-  db_.prepare(
+  db_.reuse(
          "UPDATE runs SET status = 'pending', lease_owner = NULL, lease_expires = NULL "
          "WHERE id = ?1")
-      .bind_all(run_id)
+      ->bind_all(run_id)
       .run();
   transaction.commit();
 }
@@ -148,27 +149,27 @@ void ResultStore::finish_run(const FinishedRun& run, Clock::time_point now) {
   // Rows of an earlier attempt cannot exist (they are only written here), but a run reset by
   // hand in SQL might still have some; the new ones replace them.
   for (const char* table : {"drops", "results", "checkpoints"}) {
-    db_.prepare(fmt::format("DELETE FROM {} WHERE run_id = ?1", table)).bind_all(run.run_id).run();
+    db_.reuse(fmt::format("DELETE FROM {} WHERE run_id = ?1", table))->bind_all(run.run_id).run();
   }
-  Statement insert_drop = db_.prepare(fmt::format("INSERT INTO drops (run_id, {}) VALUES (?1, {})",
-                                                  drop_column_list(), drop_placeholders(2)));
+  ReusedStatement insert_drop = db_.reuse(fmt::format(
+      "INSERT INTO drops (run_id, {}) VALUES (?1, {})", drop_column_list(), drop_placeholders(2)));
   for (const DropRecord& record : run.drops) {
-    insert_drop.bind(1, std::string_view(run.run_id));
-    bind_drop(insert_drop, 2, record);
-    insert_drop.run();
-    insert_drop.reset();
+    insert_drop->bind(1, std::string_view(run.run_id));
+    bind_drop(*insert_drop, 2, record);
+    insert_drop->run();
+    insert_drop->reset();
   }
-  Statement insert_result =
-      db_.prepare("INSERT INTO results (run_id, name, value, unit) VALUES (?1, ?2, ?3, ?4)");
+  ReusedStatement insert_result =
+      db_.reuse("INSERT INTO results (run_id, name, value, unit) VALUES (?1, ?2, ?3, ?4)");
   for (const RunScalar& result : run.results) {
-    insert_result.bind_all(run.run_id, result.name, result.value, result.unit);
-    insert_result.run();
-    insert_result.reset();
+    insert_result->bind_all(run.run_id, result.name, result.value, result.unit);
+    insert_result->run();
+    insert_result->reset();
   }
-  db_.prepare(
+  db_.reuse(
          "UPDATE runs SET status = 'done', error = NULL, finished = ?1, wall_s = ?2, host = ?3, "
          "code_version = ?4, lease_owner = NULL, lease_expires = NULL WHERE id = ?5")
-      .bind_all(iso_utc(now), run.wall_s, run.host, run.code_version, run.run_id)
+      ->bind_all(iso_utc(now), run.wall_s, run.host, run.code_version, run.run_id)
       .run();
   transaction.commit();
 }
@@ -178,10 +179,10 @@ void ResultStore::fail_run(std::string_view run_id, std::string_view owner, std:
   std::lock_guard lock(mutex_);
   Transaction transaction(db_);
   require_lease(db_, run_id, owner, "fail");
-  db_.prepare(
+  db_.reuse(
          "UPDATE runs SET status = 'failed', error = ?1, finished = ?2, lease_owner = NULL, "
          "lease_expires = NULL WHERE id = ?3")
-      .bind_all(reason, iso_utc(now), run_id)
+      ->bind_all(reason, iso_utc(now), run_id)
       .run();
   transaction.commit();
 }
@@ -190,15 +191,15 @@ std::int64_t ResultStore::reset_failed(std::string_view study) {
   std::lock_guard lock(mutex_);
   Transaction transaction(db_);
   // A retry starts from scratch: the failure may have come from the checkpointed state.
-  db_.prepare(
+  db_.reuse(
          "DELETE FROM checkpoints WHERE run_id IN (SELECT r.id FROM runs r JOIN study_runs sr "
          "ON sr.run_id = r.id WHERE sr.study = ?1 AND r.status = 'failed')")
-      .bind_all(study)
+      ->bind_all(study)
       .run();
-  db_.prepare(
+  db_.reuse(
          "UPDATE runs SET status = 'pending' WHERE status = 'failed' AND id IN "
          "(SELECT run_id FROM study_runs WHERE study = ?1)")
-      .bind_all(study)
+      ->bind_all(study)
       .run();
   const std::int64_t reset = db_.changes();
   transaction.commit();

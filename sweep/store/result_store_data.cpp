@@ -14,29 +14,29 @@ void ResultStore::save_checkpoint(std::string_view run_id, std::string_view owne
                                   Clock::time_point now) {
   std::lock_guard lock(mutex_);
   Transaction transaction(db_);
-  Statement lease =
-      db_.prepare("SELECT 1 FROM runs WHERE id = ?1 AND status = 'running' AND lease_owner = ?2");
-  lease.bind_all(run_id, owner);
-  if (!lease.step()) {
+  ReusedStatement lease =
+      db_.reuse("SELECT 1 FROM runs WHERE id = ?1 AND status = 'running' AND lease_owner = ?2");
+  lease->bind_all(run_id, owner);
+  if (!lease->step()) {
     throw_store_error(db_.path(), fmt::format("cannot checkpoint run {}: {} does not hold its "
                                               "lease",
                                               run_id, owner));
   }
-  db_.prepare(
+  db_.reuse(
          "INSERT INTO checkpoints (run_id, \"drop\", state, created) VALUES (?1, ?2, ?3, ?4) "
          "ON CONFLICT (run_id) DO UPDATE SET \"drop\" = excluded.\"drop\", "
          "state = excluded.state, created = excluded.created")
-      .bind_all(run_id, drop, state, iso_utc(now))
+      ->bind_all(run_id, drop, state, iso_utc(now))
       .run();
   transaction.commit();
 }
 
 std::optional<Checkpoint> ResultStore::load_checkpoint(std::string_view run_id) {
   std::lock_guard lock(mutex_);
-  Statement select = db_.prepare("SELECT \"drop\", state FROM checkpoints WHERE run_id = ?1");
-  select.bind_all(run_id);
-  if (!select.step()) return std::nullopt;
-  return Checkpoint{select.column_int(0), select.column_blob(1)};
+  ReusedStatement select = db_.reuse("SELECT \"drop\", state FROM checkpoints WHERE run_id = ?1");
+  select->bind_all(run_id);
+  if (!select->step()) return std::nullopt;
+  return Checkpoint{select->column_int(0), select->column_blob(1)};
 }
 
 void ResultStore::save_snapshot(std::string_view run_id, const PileSnapshot& snapshot,
@@ -44,10 +44,10 @@ void ResultStore::save_snapshot(std::string_view run_id, const PileSnapshot& sna
   const std::vector<std::byte> blob = encode_snapshot(snapshot);
   std::lock_guard lock(mutex_);
   Transaction transaction(db_);
-  db_.prepare(
+  db_.reuse(
          "INSERT OR REPLACE INTO snapshots (run_id, \"drop\", state, created) "
          "VALUES (?1, ?2, ?3, ?4)")
-      .bind_all(run_id, snapshot.drop, std::span<const std::byte>(blob), iso_utc(now))
+      ->bind_all(run_id, snapshot.drop, std::span<const std::byte>(blob), iso_utc(now))
       .run();
   transaction.commit();
 }

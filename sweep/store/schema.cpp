@@ -128,8 +128,15 @@ void create_schema_v1(SqliteDb& db) {
   db.exec(schema_v1_views);
 }
 
-constexpr std::array<Migration, 1> migration_list{{
+// Claims walk a study's runs in position order from the last claimed one; without this index
+// every claim read and sorted the whole study, quadratic in its size.
+void add_position_index(SqliteDb& db) {
+  db.exec("CREATE INDEX study_runs_by_position ON study_runs(study, position)");
+}
+
+constexpr std::array<Migration, 2> migration_list{{
     {1, "create the version-1 tables and views", &create_schema_v1},
+    {2, "index study_runs by (study, position) for claims", &add_position_index},
 }};
 
 std::string describe_application_id(std::int64_t id) {

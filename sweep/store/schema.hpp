@@ -15,7 +15,7 @@ namespace sandpile::store {
 // PRAGMA application_id: ASCII "SNDP", big-endian as SQLite stores it in the header.
 inline constexpr std::int32_t application_id = 0x534E4450;
 // PRAGMA user_version of files this build writes.
-inline constexpr std::int64_t schema_version = 1;
+inline constexpr std::int64_t schema_version = 2;
 
 // What a file says about itself, read without writing anything.
 struct FileIdentity {

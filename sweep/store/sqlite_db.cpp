@@ -82,6 +82,17 @@ Statement SqliteDb::prepare(std::string_view sql) {
   return Statement(*this, sql);
 }
 
+ReusedStatement SqliteDb::reuse(std::string_view sql) {
+  auto found = cache_.find(std::string(sql));
+  if (found == cache_.end()) {
+    found = cache_.emplace(std::string(sql), Cached{Statement(*this, sql, true)}).first;
+  }
+  Cached& cached = found->second;
+  // A statement already stepping (a caller nested inside another's use) gets its own copy.
+  if (cached.in_use) return ReusedStatement(Statement(*this, sql));
+  return ReusedStatement(cached.statement, cached.in_use);
+}
+
 void SqliteDb::set_busy_timeout(std::chrono::milliseconds timeout) {
   if (sqlite3_busy_timeout(db_.get(), static_cast<int>(timeout.count())) != SQLITE_OK) {
     fail("setting the busy timeout");
@@ -105,7 +116,7 @@ std::int64_t SqliteDb::changes() const {
 }
 
 Transaction::Transaction(SqliteDb& db, Kind kind) : db_(&db) {
-  db_->exec(kind == Kind::immediate ? "BEGIN IMMEDIATE" : "BEGIN");
+  db_->reuse(kind == Kind::immediate ? "BEGIN IMMEDIATE" : "BEGIN")->run();
 }
 
 Transaction::~Transaction() {
@@ -117,7 +128,7 @@ Transaction::~Transaction() {
 }
 
 void Transaction::commit() {
-  db_->exec("COMMIT");
+  db_->reuse("COMMIT")->run();
   open_ = false;
 }
 

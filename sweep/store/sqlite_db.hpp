@@ -8,14 +8,14 @@
 #include <memory>
 #include <string>
 #include <string_view>
+#include <unordered_map>
 
+#include "sweep/store/statement.hpp"
 #include "sweep/store/store_error.hpp"
 
 struct sqlite3;
 
 namespace sandpile::store {
-
-class Statement;
 
 enum class OpenMode {
   read_write_create,  // the scheduler's connection; creates the file when missing
@@ -37,6 +37,9 @@ class SqliteDb {
   // Runs one or more statements that return no rows (DDL, pragmas, BEGIN/COMMIT).
   void exec(std::string_view sql);
   Statement prepare(std::string_view sql);
+  // The statements every run executes are compiled once per connection and kept: a sweep of
+  // short runs would otherwise spend a good part of its store time in SQLite's parser.
+  ReusedStatement reuse(std::string_view sql);
 
   void set_busy_timeout(std::chrono::milliseconds timeout);
   // Persistent on the file; must come after the file was accepted, since it writes the header.
@@ -50,9 +53,15 @@ class SqliteDb {
   struct Closer {
     void operator()(sqlite3* db) const;
   };
+  struct Cached {
+    Statement statement;
+    bool in_use = false;
+  };
   std::unique_ptr<sqlite3, Closer> db_;
   std::string path_;
   OpenMode mode_ = OpenMode::read_only;
+  // Declared after db_, so its statements are finalised before the connection closes.
+  std::unordered_map<std::string, Cached> cache_;
 };
 
 // BEGIN IMMEDIATE takes the write lock up front: in WAL mode a deferred transaction that

@@ -12,10 +12,10 @@
 
 namespace sandpile::store {
 
-Statement::Statement(SqliteDb& db, std::string_view sql) {
+Statement::Statement(SqliteDb& db, std::string_view sql, bool persistent) {
   const char* tail = nullptr;
-  const int rc =
-      sqlite3_prepare_v2(db.handle(), sql.data(), static_cast<int>(sql.size()), &stmt_, &tail);
+  const int rc = sqlite3_prepare_v3(db.handle(), sql.data(), static_cast<int>(sql.size()),
+                                    persistent ? SQLITE_PREPARE_PERSISTENT : 0, &stmt_, &tail);
   if (rc != SQLITE_OK) {
     db.fail(fmt::format("preparing \"{}\"", sql));
   }
@@ -170,6 +170,12 @@ bool Statement::read_only() const {
 
 std::string Statement::sql() const {
   return sqlite3_sql(stmt_);
+}
+
+ReusedStatement::~ReusedStatement() {
+  if (in_use_ == nullptr) return;
+  statement_->reset();
+  *in_use_ = false;
 }
 
 }  // namespace sandpile::store

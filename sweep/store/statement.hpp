@@ -20,7 +20,8 @@ enum class ColumnType { integer, real, text, blob, null };
 
 class Statement {
  public:
-  Statement(SqliteDb& db, std::string_view sql);
+  // `persistent` tells SQLite the statement will be kept and reused (SQLITE_PREPARE_PERSISTENT).
+  Statement(SqliteDb& db, std::string_view sql, bool persistent = false);
   Statement(Statement&& other) noexcept;
   Statement& operator=(Statement&& other) noexcept;
   Statement(const Statement&) = delete;
@@ -74,6 +75,28 @@ class Statement {
   void check_bind(int rc, int index) const;
 
   sqlite3_stmt* stmt_ = nullptr;
+};
+
+// A statement from the connection's cache (SqliteDb::reuse), used for one call. Going out of
+// scope resets it and clears its bindings, so a cached SELECT never keeps a read snapshot open
+// between uses, and the next user starts clean.
+class ReusedStatement {
+ public:
+  ReusedStatement(Statement& cached, bool& in_use) : statement_(&cached), in_use_(&in_use) {
+    in_use = true;
+  }
+  explicit ReusedStatement(Statement&& own) : own_(std::move(own)), statement_(&*own_) {}
+  ReusedStatement(const ReusedStatement&) = delete;
+  ReusedStatement& operator=(const ReusedStatement&) = delete;
+  ~ReusedStatement();
+
+  Statement* operator->() const { return statement_; }
+  Statement& operator*() const { return *statement_; }
+
+ private:
+  std::optional<Statement> own_;  // set when the cached one was already in use
+  Statement* statement_;
+  bool* in_use_ = nullptr;
 };
 
 }  // namespace sandpile::store

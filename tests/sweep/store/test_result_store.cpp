@@ -74,6 +74,21 @@ TEST_F(ResultStoreTest, ClaimsFollowRegistrationOrderAndRunOut) {
   EXPECT_EQ(store_.count_by_status("shape"), (StatusCounts{0, 5, 0, 0}));
 }
 
+// The claim walks the study in position order (through its index): a run released behind the
+// last claim is the next one claimed.
+TEST_F(ResultStoreTest, ARunReleasedBehindTheLastClaimIsClaimedNext) {
+  claim();
+  claim();
+  claim();
+  store_.release_run(runs_[0].id, "worker-1");
+  std::vector<std::string> later;
+  while (auto taken = store_.claim_next("shape", "worker-1", seconds(60), fixed_now)) {
+    later.push_back(taken->run_id);
+  }
+  EXPECT_EQ(later, (std::vector<std::string>{runs_[0].id, runs_[3].id, runs_[4].id}));
+  EXPECT_EQ(store_.count_by_status("shape"), (StatusCounts{0, 5, 0, 0}));
+}
+
 TEST_F(ResultStoreTest, ExpiredLeaseIsReclaimedAndTheOldOwnerLocksOut) {
   for (std::size_t i = 0; i < runs_.size(); ++i) claim("dead-process");
   EXPECT_FALSE(store_.claim_next("shape", "alive", seconds(60), fixed_now + seconds(59)));

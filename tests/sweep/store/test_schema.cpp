@@ -222,6 +222,27 @@ TEST(Schema, MigrationStepsRunInOrderAndFailuresRollBack) {
   EXPECT_EQ(integer(db, "SELECT count(*) FROM drops"), 3);
 }
 
+// A file written before schema version 2 (no position index) is migrated on open, its rows kept.
+TEST(Schema, VersionOneFileGainsThePositionIndex) {
+  TempDir dir;
+  const auto path = dir.file("v1.sqlite");
+  testing::make_store_with_data(path, 3, 2);
+  {
+    SqliteDb db(path, OpenMode::read_write);
+    db.exec("DROP INDEX study_runs_by_position");
+    db.exec("PRAGMA user_version = 1");
+  }
+  { ResultStore store(path); }
+  SqliteDb db(path, OpenMode::read_only);
+  EXPECT_EQ(integer(db, "PRAGMA user_version"), 2);
+  EXPECT_EQ(integer(db,
+                    "SELECT count(*) FROM sqlite_master WHERE type = 'index' AND "
+                    "name = 'study_runs_by_position'"),
+            1);
+  EXPECT_EQ(integer(db, "SELECT count(*) FROM drops"), 6);
+  EXPECT_EQ(integer(db, "SELECT count(*) FROM runs WHERE status = 'done'"), 3);
+}
+
 TEST(Schema, MeanSlopeViewGivesMeanCountAndStandardError) {
   TempDir dir;
   const auto path = dir.file("views.sqlite");
