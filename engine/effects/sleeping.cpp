@@ -90,7 +90,7 @@ void SleepState::on_contact(std::int32_t i, std::int32_t j, const ContactGeometr
       w.grains[static_cast<std::size_t>(w.disks.grain[static_cast<std::size_t>(sleeper)])];
   // The sleeping disk's own velocity is zero, so normal_speed is the awake disk's: negative
   // when it closes in, positive when it leaves.
-  if (std::abs(g.normal_speed) > params_.wake_speed_m_s ||
+  if (-g.normal_speed > params_.wake_speed_m_s || g.normal_speed > params_.leave_speed_m_s ||
       (params_.wake_force_factor > 0 &&
        std::abs(f.normal) > params_.wake_force_factor * gr.mass_kg * gravity_))
     wake_request(sleeper, w);
@@ -107,6 +107,52 @@ bool SleepState::apply_wakes(const World& w) {
   wake_.clear();
   rebuild_lists(w);
   return true;
+}
+
+bool SleepState::wake_unsupported(const World& w, double stiffness, bool wall_floor,
+                                  VerletList& all_pairs) {
+  if (params_.support_fraction <= 0) return false;
+  if (std::find(grain_asleep_.begin(), grain_asleep_.end(), 1) == grain_asleep_.end()) return false;
+  const auto& d = w.disks;
+  // Upward push of the contacts on each grain, counting only contacts that push up, so a load
+  // from above (which the frozen contacts below never felt) does not read as lost support.
+  std::vector<double> lift(w.grains.size(), 0.0);
+  auto push = [&](std::int32_t k, double fy) {
+    const auto g = static_cast<std::size_t>(d.grain[static_cast<std::size_t>(k)]);
+    if (grain_asleep_[g] && fy > 0) lift[g] += fy;
+  };
+  all_pairs.invalidate();
+  all_pairs.update(w, w.platform.has_value());
+  const auto& pairs = all_pairs.pairs();
+  for (std::size_t p = 0; p < pairs.size(); ++p) {
+    const auto i = pairs.first[p], j = pairs.second[p];
+    if (d.grain[static_cast<std::size_t>(i)] == d.grain[static_cast<std::size_t>(j)]) continue;
+    const Eigen::Vector2d r = d.position.col(i) - d.position.col(j);
+    const double dist = r.norm(), overlap = d.radius[i] + d.radius[j] - dist;
+    if (overlap <= 0 || dist <= 0) continue;
+    const double fy = stiffness * overlap * r.y() / dist;  // on i; j gets −fy
+    push(i, fy);
+    push(j, -fy);
+  }
+  if (w.platform) {
+    const auto& pp = all_pairs.platform_pairs();
+    const auto& px = w.platform->x();
+    const auto& pr = w.platform->radius();
+    for (std::size_t p = 0; p < pp.size(); ++p) {
+      const auto k = pp.disk[p];
+      const auto q = static_cast<std::size_t>(pp.platform[p]);
+      const Eigen::Vector2d r{d.position(0, k) - px[q], d.position(1, k)};
+      const double dist = r.norm(), overlap = d.radius[k] + pr[q] - dist;
+      if (overlap > 0 && dist > 0) push(k, stiffness * overlap * r.y() / dist);
+    }
+  }
+  if (wall_floor)
+    for (std::int32_t k = 0; k < d.size(); ++k)
+      if (d.position(1, k) < d.radius[k]) push(k, stiffness * (d.radius[k] - d.position(1, k)));
+  for (std::size_t g = 0; g < w.grains.size(); ++g)
+    if (grain_asleep_[g] && lift[g] < params_.support_fraction * w.grains[g].mass_kg * gravity_)
+      wake_.push_back(static_cast<std::int32_t>(g));
+  return apply_wakes(w);
 }
 
 }  // namespace sandpile

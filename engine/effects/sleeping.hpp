@@ -11,20 +11,29 @@
 
 #include "engine/effects/contact_geometry.hpp"
 #include "engine/integrate/integrator.hpp"
+#include "engine/neighbors/verlet_list.hpp"
 #include "engine/state/world.hpp"
 
 namespace sandpile {
 
 struct SleepParams {
   double sleep_speed_m_s = 2e-3;  // a grain whose disks are all slower than this …
-  double sleep_time_s = 10e-3;    // … for this long falls asleep
-  // An awake disk closing on or leaving a sleeping one faster than this wakes it: an impact,
-  // or its support moving away.
-  double wake_speed_m_s = 5e-3;
+  double sleep_time_s = 4e-3;     // … for this long falls asleep
+  // An awake disk closing on a sleeping one faster than this wakes it (an impact) …
+  double wake_speed_m_s = 5e-2;
+  // … and so does one leaving it faster than this (its support moving away). Both are well
+  // above the few mm/s at which an impact's elastic waves rattle a heap: at 5 mm/s they woke
+  // most of a 100-grain heap at every drop (studies/sleeping/README.md).
+  double leave_speed_m_s = 5e-2;
   // A normal force above this × the sleeping grain's weight wakes it too; 0 = off. Off by
   // default: a resting grain deep in a heap carries many weights, so any factor would wake
   // every sleeper under an awake grain.
   double wake_force_factor = 0;
+  // A drop is settled only when every sleeping grain is held up: a grain whose contacts push
+  // it up by less than this × its weight wakes and the drop goes on. A sleeper is a fixed
+  // body, so one whose support slid away below leave_speed would otherwise hang in the air.
+  // 0 = off.
+  double support_fraction = 0.5;
 };
 
 struct Sleeping {
@@ -59,6 +68,10 @@ class SleepState {
                   const World& w);
   // Wakes the grains hit during this step; returns true if any woke.
   bool apply_wakes(const World& w);
+  // Wakes the sleeping grains that their contacts (other grains, platform, a wall floor at
+  // y = 0) do not hold up (support_fraction); `all_pairs` is scratch for a full pair search.
+  // One O(N) pass, made when a drop is about to be called settled. Returns true if any woke.
+  bool wake_unsupported(const World& w, double stiffness, bool wall_floor, VerletList& all_pairs);
 
   // Checkpoint state.
   const std::vector<std::uint8_t>& grain_asleep_view() const { return grain_asleep_; }

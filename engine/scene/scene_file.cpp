@@ -111,7 +111,9 @@ void read_sleep(TableReader& t, SleepParams& p) {
   set_if(t.number("speed", 0, inf, true), p.sleep_speed_m_s);
   set_if(t.number("time", 0, inf), p.sleep_time_s);
   set_if(t.number("wake_speed", 0, inf, true), p.wake_speed_m_s);
+  set_if(t.number("leave_speed", 0, inf, true), p.leave_speed_m_s);
   set_if(t.number("wake_force", 0, inf), p.wake_force_factor);
+  set_if(t.number("support", 0, inf), p.support_fraction);
 }
 
 BodySpec read_body(TableReader& t) {

@@ -93,6 +93,14 @@ class Simulation final : public Runner {
       if (max_speed() < dp.v_rest_m_s) {
         if (quiet_since < 0) quiet_since = world_.time_s;
         if (world_.time_s - quiet_since >= dp.settle_window_s) {
+          if constexpr (sleeping) {
+            if (sleep_.wake_unsupported(world_, config_.material.normal_stiffness,
+                                        S::template has<Walls>, support_pairs_)) {
+              neighbors_.invalidate();
+              quiet_since = -1;
+              continue;
+            }
+          }
           ev.settled = true;
           break;
         }
@@ -466,6 +474,7 @@ class Simulation final : public Runner {
   OverlapGuard guard_;
   DropPlacement placement_;
   [[no_unique_address]] std::conditional_t<sleeping, SleepState, NoSleep> sleep_;
+  VerletList support_pairs_{0.0};  // scratch of SleepState::wake_unsupported
   std::int64_t sleep_check_steps_ =
       std::max<std::int64_t>(1, std::llround(config_.drop.check_interval_s / integrator_.dt()));
   std::int64_t steps_ = 0;

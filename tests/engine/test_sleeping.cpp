@@ -102,6 +102,38 @@ TEST(Sleeping, RestoringWithASleepSpeedOfZeroWakesEveryGrain) {
   EXPECT_DOUBLE_EQ(ev.disk_steps, static_cast<double>(ev.steps) * awake->world().disks.size());
 }
 
+// A settled pile whose grains all sleep: every sleeper is held up by its contacts. Lift the
+// topmost grain off the pile, as a support sliding away too slowly to wake it would leave it,
+// and the support check wakes that grain and no other.
+TEST(Sleeping, TheSupportCheckWakesAGrainLeftHangingAndNoOther) {
+  auto run = make_runner(pile(effect_sleeping));
+  for (int k = 0; k < 8; ++k) run->drop_one();
+  run->advance(20000);
+  World w = run->world();
+  ASSERT_EQ(frozen_disks(w), w.disks.size());
+  SleepState state(SleepParams{}, 9.81);
+  state.grow(w);
+  std::fill(state.grain_asleep().begin(), state.grain_asleep().end(), 1);
+  state.rebuild_lists(w);
+  VerletList scratch(0.0);
+  const double stiffness = Material{}.normal_stiffness;
+  EXPECT_FALSE(state.wake_unsupported(w, stiffness, false, scratch));
+
+  auto height = [&](std::int32_t g) {
+    const auto& gr = w.grains[static_cast<std::size_t>(g)];
+    return w.disks.position.row(1).segment(gr.first_disk, gr.disk_count).mean();
+  };
+  std::int32_t top = 0;
+  for (std::int32_t g = 0; g < w.grain_count(); ++g)
+    if (height(g) > height(top)) top = g;
+  const auto& gr = w.grains[static_cast<std::size_t>(top)];
+  for (std::int32_t k = gr.first_disk; k < gr.first_disk + gr.disk_count; ++k)
+    w.disks.position(1, k) += 1e-3;
+  EXPECT_TRUE(state.wake_unsupported(w, stiffness, false, scratch));
+  for (std::int32_t g = 0; g < w.grain_count(); ++g)
+    EXPECT_EQ(state.grain_asleep()[static_cast<std::size_t>(g)], g == top ? 0 : 1) << "grain " << g;
+}
+
 // The wake rule on one contact: grain 1 sleeps, a disk of grain 0 touches one of its disks.
 class WakeRule : public ::testing::Test {
  protected:
@@ -130,7 +162,16 @@ TEST_F(WakeRule, AnImpactWakesTheSleeper) {
 }
 
 TEST_F(WakeRule, ItsSupportMovingAwayWakesTheSleeper) {
-  EXPECT_TRUE(wakes(2 * params_.wake_speed_m_s, 0));
+  EXPECT_TRUE(wakes(2 * params_.leave_speed_m_s, 0));
+}
+
+TEST_F(WakeRule, ClosingAndLeavingHaveTheirOwnThresholds) {
+  state_ = SleepState(SleepParams{.wake_speed_m_s = 0.1, .leave_speed_m_s = 0.01}, 9.81);
+  state_.grow(world_);
+  state_.grain_asleep()[1] = 1;
+  state_.rebuild_lists(world_);
+  EXPECT_FALSE(wakes(-0.05, 0));
+  EXPECT_TRUE(wakes(0.05, 0));
 }
 
 TEST_F(WakeRule, ASlowTouchLeavesItAsleep) {
