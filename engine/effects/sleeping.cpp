@@ -70,10 +70,16 @@ bool SleepState::update(World& w, Spins* spins, Integrator& integ, double now_s)
       d.velocity.col(k).setZero();
       if (spins) spins->omega[k] = 0;
       integ.zero_history(k);
+      disk_asleep_[static_cast<std::size_t>(k)] = 1;
     }
   }
-  if (any) rebuild_lists(w);
-  return any;
+  if (!any) return false;
+  // O(awake), not O(N): the lists keep their order minus the new sleepers.
+  std::erase_if(awake_grains_,
+                [&](std::int32_t g) { return grain_asleep_[static_cast<std::size_t>(g)]; });
+  std::erase_if(awake_disks_,
+                [&](std::int32_t k) { return disk_asleep_[static_cast<std::size_t>(k)]; });
+  return true;
 }
 
 void SleepState::wake_request(std::int32_t disk, const World& w) {
@@ -97,16 +103,23 @@ void SleepState::on_contact(std::int32_t i, std::int32_t j, const ContactGeometr
 }
 
 bool SleepState::apply_wakes(const World& w) {
-  if (wake_.empty()) return false;
+  woken_disks_.clear();
   for (const auto g : wake_) {
     auto& asleep = grain_asleep_[static_cast<std::size_t>(g)];
-    wakes_ += asleep;
+    if (!asleep) continue;  // asked twice in one step
     asleep = 0;
+    ++wakes_;
     quiet_since_[static_cast<std::size_t>(g)] = -1;
+    awake_grains_.push_back(g);
+    const auto& gr = w.grains[static_cast<std::size_t>(g)];
+    for (std::int32_t k = gr.first_disk; k < gr.first_disk + gr.disk_count; ++k) {
+      disk_asleep_[static_cast<std::size_t>(k)] = 0;
+      awake_disks_.push_back(k);
+      woken_disks_.push_back(k);
+    }
   }
   wake_.clear();
-  rebuild_lists(w);
-  return true;
+  return !woken_disks_.empty();
 }
 
 bool SleepState::wake_unsupported(const World& w, double stiffness, bool wall_floor,

@@ -66,8 +66,10 @@ class SleepState {
   // wakes j's grain.
   void on_contact(std::int32_t i, std::int32_t j, const ContactGeometry& g, const PairForce& f,
                   const World& w);
-  // Wakes the grains hit during this step; returns true if any woke.
+  // Wakes the grains hit during this step; returns true if any woke, and woken_disks() then
+  // lists their disks (for VerletList::add_woken).
   bool apply_wakes(const World& w);
+  const std::vector<std::int32_t>& woken_disks() const { return woken_disks_; }
   // Wakes the sleeping grains that their contacts (other grains, platform, a wall floor at
   // y = 0) do not hold up (support_fraction); `all_pairs` is scratch for a full pair search.
   // One O(N) pass, made when a drop is about to be called settled. Returns true if any woke.
@@ -89,7 +91,7 @@ class SleepState {
   std::vector<double> quiet_since_;  // s; −1 while the grain moves
   std::vector<std::uint8_t> disk_asleep_;
   std::vector<std::int32_t> awake_disks_, awake_grains_;
-  std::vector<std::int32_t> wake_;
+  std::vector<std::int32_t> wake_, woken_disks_;
   std::int64_t wakes_ = 0;
 };
 

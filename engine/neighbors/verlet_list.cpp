@@ -57,6 +57,8 @@ void VerletList::rebuild(const World& world, bool with_platform,
   const auto nx = static_cast<std::int64_t>((hi.x() - lo.x()) / cell) + 1;
   const auto ny = static_cast<std::int64_t>((hi.y() - lo.y()) / cell) + 1;
   const auto cells = nx * ny;
+  nx_ = nx;
+  ny_ = ny;
 
   cell_start_.assign(static_cast<std::size_t>(cells + 1), 0);
   disk_cell_.resize(static_cast<std::size_t>(n));
@@ -80,12 +82,7 @@ void VerletList::rebuild(const World& world, bool with_platform,
   auto consider = [&](std::int32_t i, std::int32_t j) {
     if (asleep && (*asleep)[static_cast<std::size_t>(i)] && (*asleep)[static_cast<std::size_t>(j)])
       return;
-    const double cutoff = d.radius[i] + d.radius[j] + skin_;
-    if ((d.position.col(i) - d.position.col(j)).squaredNorm() < cutoff * cutoff) {
-      pairs_.first.push_back(i);
-      pairs_.second.push_back(j);
-      pairs_.effective_mass.push_back(1.0 / (d.inv_mass[i] + d.inv_mass[j]));
-    }
+    add_pair(world, i, j);
   };
   // Half stencil: each unordered pair of cells is visited once.
   constexpr std::int64_t stencil[4][2] = {{1, 0}, {-1, 1}, {0, 1}, {1, 1}};
@@ -110,27 +107,92 @@ void VerletList::rebuild(const World& world, bool with_platform,
   if (with_platform && world.platform) rebuild_platform_pairs(world, asleep);
 }
 
+void VerletList::add_pair(const World& world, std::int32_t i, std::int32_t j) {
+  const auto& d = world.disks;
+  const double cutoff = d.radius[i] + d.radius[j] + skin_;
+  if ((reference_.col(i) - reference_.col(j)).squaredNorm() < cutoff * cutoff) {
+    pairs_.first.push_back(i);
+    pairs_.second.push_back(j);
+    pairs_.effective_mass.push_back(1.0 / (d.inv_mass[i] + d.inv_mass[j]));
+  }
+}
+
 void VerletList::rebuild_platform_pairs(const World& world,
                                         const std::vector<std::uint8_t>* asleep) {
+  for (std::int32_t k = 0; k < world.disks.size(); ++k) {
+    if (asleep && (*asleep)[static_cast<std::size_t>(k)])
+      continue;  // a sleeping disk feels no force
+    add_platform_pairs(world, k);
+  }
+}
+
+void VerletList::add_platform_pairs(const World& world, std::int32_t k) {
   const auto& d = world.disks;
   const auto& p = *world.platform;
   const auto& px = p.x();
   const auto& pr = p.radius();
-  const double rp_max = p.max_radius();
-  for (std::int32_t k = 0; k < d.size(); ++k) {
-    if (asleep && (*asleep)[static_cast<std::size_t>(k)])
-      continue;  // a sleeping disk feels no force
-    const double x = d.position(0, k), y = d.position(1, k), r = d.radius[k];
-    const double reach = r + rp_max + skin_;
-    if (y > reach) continue;  // platform centres lie on y = 0
-    for (auto q = p.lower_index(x - reach); q < px.size() && px[q] <= x + reach; ++q) {
-      const double cutoff = r + pr[q] + skin_;
-      const double dx = x - px[q];
-      if (dx * dx + y * y < cutoff * cutoff) {
-        platform_pairs_.disk.push_back(k);
-        platform_pairs_.platform.push_back(static_cast<std::int32_t>(q));
-      }
+  const double x = reference_(0, k), y = reference_(1, k), r = d.radius[k];
+  const double reach = r + p.max_radius() + skin_;
+  if (y > reach) return;  // platform centres lie on y = 0
+  for (auto q = p.lower_index(x - reach); q < px.size() && px[q] <= x + reach; ++q) {
+    const double cutoff = r + pr[q] + skin_;
+    const double dx = x - px[q];
+    if (dx * dx + y * y < cutoff * cutoff) {
+      platform_pairs_.disk.push_back(k);
+      platform_pairs_.platform.push_back(static_cast<std::int32_t>(q));
     }
+  }
+}
+
+void VerletList::drop_sleeping(const std::vector<std::uint8_t>& asleep) {
+  if (!valid_) return;
+  std::size_t out = 0;
+  for (std::size_t p = 0; p < pairs_.size(); ++p) {
+    const auto i = pairs_.first[p], j = pairs_.second[p];
+    if (asleep[static_cast<std::size_t>(i)] && asleep[static_cast<std::size_t>(j)]) continue;
+    pairs_.first[out] = i;
+    pairs_.second[out] = j;
+    pairs_.effective_mass[out] = pairs_.effective_mass[p];
+    ++out;
+  }
+  pairs_.first.resize(out);
+  pairs_.second.resize(out);
+  pairs_.effective_mass.resize(out);
+  out = 0;
+  for (std::size_t p = 0; p < platform_pairs_.size(); ++p) {
+    if (asleep[static_cast<std::size_t>(platform_pairs_.disk[p])]) continue;
+    platform_pairs_.disk[out] = platform_pairs_.disk[p];
+    platform_pairs_.platform[out] = platform_pairs_.platform[p];
+    ++out;
+  }
+  platform_pairs_.disk.resize(out);
+  platform_pairs_.platform.resize(out);
+}
+
+void VerletList::add_woken(const World& world, bool with_platform,
+                           const std::vector<std::int32_t>& woken,
+                           const std::vector<std::uint8_t>& asleep) {
+  // A build that has not happened yet, or is due (new disks), finds the pairs by itself.
+  if (!valid_ || world.disks.size() != reference_.cols()) return;
+  woken_flag_.assign(asleep.size(), 0);
+  for (const auto k : woken) woken_flag_[static_cast<std::size_t>(k)] = 1;
+  for (const auto k : woken) {
+    const auto c = disk_cell_[static_cast<std::size_t>(k)];
+    const auto cx = c % nx_, cy = c / nx_;
+    for (auto oy = std::max<std::int64_t>(0, cy - 1); oy <= std::min(ny_ - 1, cy + 1); ++oy)
+      for (auto ox = std::max<std::int64_t>(0, cx - 1); ox <= std::min(nx_ - 1, cx + 1); ++ox) {
+        const auto o = static_cast<std::size_t>(oy * nx_ + ox);
+        for (auto a = cell_start_[o]; a < cell_start_[o + 1]; ++a) {
+          const auto j = cell_disks_[static_cast<std::size_t>(a)];
+          // Pairs with disks awake all along are listed already; a pair of two woken disks
+          // is added once.
+          const bool j_woken = woken_flag_[static_cast<std::size_t>(j)] != 0;
+          if (j == k || !(asleep[static_cast<std::size_t>(j)] || j_woken) || (j_woken && j < k))
+            continue;
+          add_pair(world, k, j);
+        }
+      }
+    if (with_platform && world.platform) add_platform_pairs(world, k);
   }
 }
 

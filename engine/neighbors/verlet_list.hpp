@@ -46,6 +46,16 @@ class VerletList {
               const std::vector<std::int32_t>* awake = nullptr);
   void invalidate() { valid_ = false; }
 
+  // Sleeping, between rebuilds, at a cost of the disks concerned rather than of all N:
+  // grains fell asleep, so the pairs that now join two sleeping disks (and the platform pairs
+  // of sleeping disks) go; …
+  void drop_sleeping(const std::vector<std::uint8_t>& asleep);
+  // … disks woke, so their pairs with disks that were asleep until now come in, found through
+  // the grid of the last build (a sleeping disk has not moved since, and the pair test uses the
+  // build's positions, as a rebuild would). `asleep` is the state after the wake.
+  void add_woken(const World& world, bool with_platform, const std::vector<std::int32_t>& woken,
+                 const std::vector<std::uint8_t>& asleep);
+
   const PairList& pairs() const { return pairs_; }
   const PlatformPairList& platform_pairs() const { return platform_pairs_; }
   std::int64_t rebuilds() const { return rebuilds_; }
@@ -65,6 +75,8 @@ class VerletList {
  private:
   void rebuild(const World& world, bool with_platform, const std::vector<std::uint8_t>* asleep);
   void rebuild_platform_pairs(const World& world, const std::vector<std::uint8_t>* asleep);
+  void add_platform_pairs(const World& world, std::int32_t k);
+  void add_pair(const World& world, std::int32_t i, std::int32_t j);
 
   double skin_;
   bool valid_ = false;
@@ -74,6 +86,8 @@ class VerletList {
   PairList pairs_;
   PlatformPairList platform_pairs_;
   std::vector<std::int32_t> cell_start_, cell_disks_, disk_cell_;
+  std::int64_t nx_ = 0, ny_ = 0;          // the grid of the last build
+  std::vector<std::uint8_t> woken_flag_;  // scratch of add_woken
 };
 
 }  // namespace sandpile

@@ -300,11 +300,15 @@ class Simulation final : public Runner {
   }
 
   // Grains hit during this step wake for the next; every check interval the quiet ones sleep.
+  // The neighbour list follows incrementally: a full rebuild at every wake or sleep would make
+  // each such event cost O(N), and they come every few steps while an impact spreads.
   void update_sleep() {
-    bool changed = sleep_.apply_wakes(world_);
-    if (steps_ % sleep_check_steps_ == 0)
-      changed = sleep_.update(world_, spin_ptr(), integrator_, world_.time_s) || changed;
-    if (changed) neighbors_.invalidate();
+    constexpr bool with_platform = S::template has<PlatformContact>;
+    if (sleep_.apply_wakes(world_))
+      neighbors_.add_woken(world_, with_platform, sleep_.woken_disks(), sleep_.disk_asleep());
+    if (steps_ % sleep_check_steps_ == 0 &&
+        sleep_.update(world_, spin_ptr(), integrator_, world_.time_s))
+      neighbors_.drop_sleeping(sleep_.disk_asleep());
   }
 
   void update_neighbors() {
