@@ -39,7 +39,8 @@ endif()
 
 # The model version enters every run id: bump it when a change alters results.
 # 2: sleeping grains also wake when their support leaves; load no longer wakes them by default.
-# 3: sleeping defaults: wake and leave speeds 5 cm/s, sleep time 4 ms, and the support check.
+# 3: sleeping defaults: wake and leave speeds 5 cm/s, sleep time 4 ms, the support check, and
+#    a sleeping disk is a fixed body (m_eff = the awake disk's mass) to an awake one.
 set(SANDPILE_MODEL_VERSION 3)
 execute_process(COMMAND git describe --always --dirty WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
                 OUTPUT_VARIABLE SANDPILE_GIT_DESCRIBE OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)

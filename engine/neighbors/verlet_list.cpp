@@ -28,12 +28,13 @@ bool VerletList::update(const World& world, bool with_platform,
     need = !(worst <= limit);
   }
   if (!need) return false;
-  rebuild(world, with_platform, asleep);
+  rebuild(world, with_platform, asleep, awake);
   return true;
 }
 
 void VerletList::rebuild(const World& world, bool with_platform,
-                         const std::vector<std::uint8_t>* asleep) {
+                         const std::vector<std::uint8_t>* asleep,
+                         const std::vector<std::int32_t>* awake) {
   const auto& d = world.disks;
   const auto n = d.size();
   reference_ = d.position;
@@ -79,6 +80,21 @@ void VerletList::rebuild(const World& world, bool with_platform,
           fill[static_cast<std::size_t>(disk_cell_[static_cast<std::size_t>(k)])]++)] = k;
   }
 
+  if (awake && asleep && static_cast<std::int32_t>(awake->size()) < n) {
+    // With sleeping, only pairs with an awake disk are wanted: search around the awake disks
+    // alone, so a rebuild costs the binning of N disks plus the neighbours of the awake ones,
+    // and a heap of sleepers is never searched pair by pair. (With nobody asleep the search
+    // below lists the pairs in the same order as a scene without sleeping.)
+    for (const auto k : *awake) {
+      search_around(world, k, [&](std::int32_t j) {
+        // Two awake disks: listed once, from the smaller index.
+        return j != k && ((*asleep)[static_cast<std::size_t>(j)] || k < j);
+      });
+      if (with_platform && world.platform) add_platform_pairs(world, k);
+    }
+    set_fixed_body_masses(world, *asleep);
+    return;
+  }
   auto consider = [&](std::int32_t i, std::int32_t j) {
     if (asleep && (*asleep)[static_cast<std::size_t>(i)] && (*asleep)[static_cast<std::size_t>(j)])
       return;
@@ -105,6 +121,21 @@ void VerletList::rebuild(const World& world, bool with_platform,
       }
     }
   if (with_platform && world.platform) rebuild_platform_pairs(world, asleep);
+  if (asleep) set_fixed_body_masses(world, *asleep);
+}
+
+template <class Want>
+void VerletList::search_around(const World& world, std::int32_t k, Want&& want) {
+  const auto c = disk_cell_[static_cast<std::size_t>(k)];
+  const auto cx = c % nx_, cy = c / nx_;
+  for (auto oy = std::max<std::int64_t>(0, cy - 1); oy <= std::min(ny_ - 1, cy + 1); ++oy)
+    for (auto ox = std::max<std::int64_t>(0, cx - 1); ox <= std::min(nx_ - 1, cx + 1); ++ox) {
+      const auto o = static_cast<std::size_t>(oy * nx_ + ox);
+      for (auto a = cell_start_[o]; a < cell_start_[o + 1]; ++a) {
+        const auto j = cell_disks_[static_cast<std::size_t>(a)];
+        if (want(j)) add_pair(world, k, j);
+      }
+    }
 }
 
 void VerletList::add_pair(const World& world, std::int32_t i, std::int32_t j) {
@@ -144,6 +175,19 @@ void VerletList::add_platform_pairs(const World& world, std::int32_t k) {
   }
 }
 
+void VerletList::set_fixed_body_masses(const World& world,
+                                       const std::vector<std::uint8_t>& asleep) {
+  const auto& d = world.disks;
+  for (std::size_t p = 0; p < pairs_.size(); ++p) {
+    const auto i = pairs_.first[p], j = pairs_.second[p];
+    const bool si = asleep[static_cast<std::size_t>(i)] != 0;
+    const bool sj = asleep[static_cast<std::size_t>(j)] != 0;
+    pairs_.effective_mass[p] = si   ? d.mass[j]
+                               : sj ? d.mass[i]
+                                    : 1.0 / (d.inv_mass[i] + d.inv_mass[j]);
+  }
+}
+
 void VerletList::drop_sleeping(const std::vector<std::uint8_t>& asleep) {
   if (!valid_) return;
   std::size_t out = 0;
@@ -177,21 +221,12 @@ void VerletList::add_woken(const World& world, bool with_platform,
   woken_flag_.assign(asleep.size(), 0);
   for (const auto k : woken) woken_flag_[static_cast<std::size_t>(k)] = 1;
   for (const auto k : woken) {
-    const auto c = disk_cell_[static_cast<std::size_t>(k)];
-    const auto cx = c % nx_, cy = c / nx_;
-    for (auto oy = std::max<std::int64_t>(0, cy - 1); oy <= std::min(ny_ - 1, cy + 1); ++oy)
-      for (auto ox = std::max<std::int64_t>(0, cx - 1); ox <= std::min(nx_ - 1, cx + 1); ++ox) {
-        const auto o = static_cast<std::size_t>(oy * nx_ + ox);
-        for (auto a = cell_start_[o]; a < cell_start_[o + 1]; ++a) {
-          const auto j = cell_disks_[static_cast<std::size_t>(a)];
-          // Pairs with disks awake all along are listed already; a pair of two woken disks
-          // is added once.
-          const bool j_woken = woken_flag_[static_cast<std::size_t>(j)] != 0;
-          if (j == k || !(asleep[static_cast<std::size_t>(j)] || j_woken) || (j_woken && j < k))
-            continue;
-          add_pair(world, k, j);
-        }
-      }
+    search_around(world, k, [&](std::int32_t j) {
+      // Pairs with disks awake all along are listed already; a pair of two woken disks is
+      // added once.
+      const bool j_woken = woken_flag_[static_cast<std::size_t>(j)] != 0;
+      return j != k && (asleep[static_cast<std::size_t>(j)] || j_woken) && !(j_woken && j < k);
+    });
     if (with_platform && world.platform) add_platform_pairs(world, k);
   }
 }

@@ -55,6 +55,10 @@ class VerletList {
   // build's positions, as a rebuild would). `asleep` is the state after the wake.
   void add_woken(const World& world, bool with_platform, const std::vector<std::int32_t>& woken,
                  const std::vector<std::uint8_t>& asleep);
+  // A sleeping disk is a fixed body to an awake one, as the platform is: m_eff of such a pair
+  // is the awake disk's mass (SPEC 2.5), not the reduced mass of two free disks. Called after
+  // every change of `asleep`; O(pairs).
+  void set_fixed_body_masses(const World& world, const std::vector<std::uint8_t>& asleep);
 
   const PairList& pairs() const { return pairs_; }
   const PlatformPairList& platform_pairs() const { return platform_pairs_; }
@@ -73,10 +77,14 @@ class VerletList {
   }
 
  private:
-  void rebuild(const World& world, bool with_platform, const std::vector<std::uint8_t>* asleep);
+  void rebuild(const World& world, bool with_platform, const std::vector<std::uint8_t>* asleep,
+               const std::vector<std::int32_t>* awake);
   void rebuild_platform_pairs(const World& world, const std::vector<std::uint8_t>* asleep);
   void add_platform_pairs(const World& world, std::int32_t k);
   void add_pair(const World& world, std::int32_t i, std::int32_t j);
+  // Adds (k, j) for the disks j in k's cell and the eight around it for which want(j) holds.
+  template <class Want>
+  void search_around(const World& world, std::int32_t k, Want&& want);
 
   double skin_;
   bool valid_ = false;

@@ -304,11 +304,17 @@ class Simulation final : public Runner {
   // each such event cost O(N), and they come every few steps while an impact spreads.
   void update_sleep() {
     constexpr bool with_platform = S::template has<PlatformContact>;
-    if (sleep_.apply_wakes(world_))
+    bool changed = false;
+    if (sleep_.apply_wakes(world_)) {
       neighbors_.add_woken(world_, with_platform, sleep_.woken_disks(), sleep_.disk_asleep());
+      changed = true;
+    }
     if (steps_ % sleep_check_steps_ == 0 &&
-        sleep_.update(world_, spin_ptr(), integrator_, world_.time_s))
+        sleep_.update(world_, spin_ptr(), integrator_, world_.time_s)) {
       neighbors_.drop_sleeping(sleep_.disk_asleep());
+      changed = true;
+    }
+    if (changed) neighbors_.set_fixed_body_masses(world_, sleep_.disk_asleep());
   }
 
   void update_neighbors() {
