@@ -177,6 +177,7 @@ void VerletList::add_platform_pairs(const World& world, std::int32_t k) {
 
 void VerletList::set_fixed_body_masses(const World& world,
                                        const std::vector<std::uint8_t>& asleep) {
+  if (!valid_) return;  // the next rebuild sets them
   const auto& d = world.disks;
   for (std::size_t p = 0; p < pairs_.size(); ++p) {
     const auto i = pairs_.first[p], j = pairs_.second[p];
