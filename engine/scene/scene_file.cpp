@@ -113,7 +113,9 @@ void read_sleep(TableReader& t, SleepParams& p) {
   set_if(t.number("wake_speed", 0, inf, true), p.wake_speed_m_s);
   set_if(t.number("leave_speed", 0, inf, true), p.leave_speed_m_s);
   set_if(t.number("wake_force", 0, inf), p.wake_force_factor);
-  set_if(t.number("support", 0, inf), p.support_fraction);
+  // Below 1: a resting grain with nothing on it is pushed up by exactly its weight, so a
+  // fraction of 1 or more could wake it at every settle and the drop would never settle.
+  set_if(t.number("support", 0, 1, false, true), p.support_fraction);
 }
 
 BodySpec read_body(TableReader& t) {

@@ -68,6 +68,9 @@ TEST(SceneFile, WrongTypeAndOutOfRangeValuesAreRefused) {
   EXPECT_NE(error_of(std::string(good_pile) + "[material]\nmu = -0.1\n").find("material.mu"),
             std::string::npos);
   EXPECT_NE(with("[scene]", "[scene\n").find("TOML syntax error"), std::string::npos);
+  // A support fraction of 1 could never be met by a resting grain with nothing on it.
+  EXPECT_NE(error_of(std::string(good_pile) + "[sleep]\nsupport = 1\n").find("sleep.support"),
+            std::string::npos);
 }
 
 TEST(SceneFile, ImpossibleCombinationsAreRefused) {
