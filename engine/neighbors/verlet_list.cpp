@@ -219,7 +219,7 @@ void VerletList::add_woken(const World& world, bool with_platform,
                            const std::vector<std::uint8_t>& asleep) {
   // A build that has not happened yet, or is due (new disks), finds the pairs by itself.
   if (!valid_ || world.disks.size() != reference_.cols()) return;
-  woken_flag_.assign(asleep.size(), 0);
+  woken_flag_.resize(asleep.size(), 0);  // all zero between calls
   for (const auto k : woken) woken_flag_[static_cast<std::size_t>(k)] = 1;
   for (const auto k : woken) {
     search_around(world, k, [&](std::int32_t j) {
@@ -230,6 +230,7 @@ void VerletList::add_woken(const World& world, bool with_platform,
     });
     if (with_platform && world.platform) add_platform_pairs(world, k);
   }
+  for (const auto k : woken) woken_flag_[static_cast<std::size_t>(k)] = 0;
 }
 
 }  // namespace sandpile
