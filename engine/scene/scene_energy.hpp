@@ -5,6 +5,7 @@
 
 #include <cmath>
 
+#include "engine/neighbors/overlapping_pairs.hpp"
 #include "engine/neighbors/verlet_list.hpp"
 #include "engine/scene/scene.hpp"
 #include "engine/scene/scene_config.hpp"
@@ -17,22 +18,13 @@ double scene_elastic_energy(const World& w, const VerletList& neighbors, const S
   const double half_y = 0.5 * c.material.normal_stiffness;
   auto overlap_energy = [&](double xi) { return xi > 0 ? half_y * xi * xi : 0.0; };
   double e = 0;
-  const auto& pairs = neighbors.pairs();
-  for (std::size_t p = 0; p < pairs.size(); ++p) {
-    const auto i = pairs.first[p], j = pairs.second[p];
-    e += overlap_energy(d.radius[i] + d.radius[j] - (d.position.col(i) - d.position.col(j)).norm());
-  }
-  if constexpr (S::template has<PlatformContact>) {
-    const auto& pp = neighbors.platform_pairs();
-    const auto& px = w.platform->x();
-    const auto& pr = w.platform->radius();
-    for (std::size_t p = 0; p < pp.size(); ++p) {
-      const auto i = pp.disk[p];
-      const auto q = static_cast<std::size_t>(pp.platform[p]);
-      e += overlap_energy(d.radius[i] + pr[q] -
-                          std::hypot(d.position(0, i) - px[q], d.position(1, i)));
-    }
-  }
+  // Platform pairs are listed only in scenes with the platform.
+  for_each_overlap(
+      w, neighbors,
+      [&](std::int32_t, std::int32_t, const Eigen::Vector2d&, double, double xi) {
+        e += overlap_energy(xi);
+      },
+      [&](std::int32_t, const Eigen::Vector2d&, double, double xi) { e += overlap_energy(xi); });
   if constexpr (S::template has<Walls>) {
     for (std::int32_t i = 0; i < d.size(); ++i) {
       const double r = d.radius[i], x = d.position(0, i), y = d.position(1, i);
