@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "engine/neighbors/overlapping_pairs.hpp"
+
 namespace sandpile {
 
 std::int32_t SleepState::sleeping_grains() const {
@@ -92,14 +94,18 @@ void SleepState::on_contact(std::int32_t i, std::int32_t j, const ContactGeometr
   const bool sj = disk_asleep_[static_cast<std::size_t>(j)] != 0;
   if (si == sj) return;
   const auto sleeper = si ? i : j;
-  const auto& gr =
-      w.grains[static_cast<std::size_t>(w.disks.grain[static_cast<std::size_t>(sleeper)])];
   // The sleeping disk's own velocity is zero, so normal_speed is the awake disk's: negative
   // when it closes in, positive when it leaves.
-  if (-g.normal_speed > params_.wake_speed_m_s || g.normal_speed > params_.leave_speed_m_s ||
-      (params_.wake_force_factor > 0 &&
-       std::abs(f.normal) > params_.wake_force_factor * gr.mass_kg * gravity_))
+  if (-g.normal_speed > params_.wake_speed_m_s || g.normal_speed > params_.leave_speed_m_s) {
     wake_request(sleeper, w);
+    return;
+  }
+  if (params_.wake_force_factor > 0) {
+    const auto& gr =
+        w.grains[static_cast<std::size_t>(w.disks.grain[static_cast<std::size_t>(sleeper)])];
+    if (std::abs(f.normal) > params_.wake_force_factor * gr.mass_kg * gravity_)
+      wake_request(sleeper, w);
+  }
 }
 
 bool SleepState::apply_wakes(const World& w) {
@@ -136,29 +142,20 @@ bool SleepState::wake_unsupported(const World& w, double stiffness, bool wall_fl
   };
   all_pairs.invalidate();
   all_pairs.update(w, w.platform.has_value());
-  const auto& pairs = all_pairs.pairs();
-  for (std::size_t p = 0; p < pairs.size(); ++p) {
-    const auto i = pairs.first[p], j = pairs.second[p];
-    if (d.grain[static_cast<std::size_t>(i)] == d.grain[static_cast<std::size_t>(j)]) continue;
-    const Eigen::Vector2d r = d.position.col(i) - d.position.col(j);
-    const double dist = r.norm(), overlap = d.radius[i] + d.radius[j] - dist;
-    if (overlap <= 0 || dist <= 0) continue;
-    const double fy = stiffness * overlap * r.y() / dist;  // on i; j gets −fy
-    push(i, fy);
-    push(j, -fy);
-  }
-  if (w.platform) {
-    const auto& pp = all_pairs.platform_pairs();
-    const auto& px = w.platform->x();
-    const auto& pr = w.platform->radius();
-    for (std::size_t p = 0; p < pp.size(); ++p) {
-      const auto k = pp.disk[p];
-      const auto q = static_cast<std::size_t>(pp.platform[p]);
-      const Eigen::Vector2d r{d.position(0, k) - px[q], d.position(1, k)};
-      const double dist = r.norm(), overlap = d.radius[k] + pr[q] - dist;
-      if (overlap > 0 && dist > 0) push(k, stiffness * overlap * r.y() / dist);
-    }
-  }
+  for_each_overlap(
+      w, all_pairs,
+      [&](std::int32_t i, std::int32_t j, const Eigen::Vector2d& offset, double dist,
+          double overlap) {
+        if (d.grain[static_cast<std::size_t>(i)] == d.grain[static_cast<std::size_t>(j)] ||
+            !(dist > 0))
+          return;
+        const double fy = stiffness * overlap * offset.y() / dist;  // on i; j gets −fy
+        push(i, fy);
+        push(j, -fy);
+      },
+      [&](std::int32_t k, const Eigen::Vector2d& offset, double dist, double overlap) {
+        if (dist > 0) push(k, stiffness * overlap * offset.y() / dist);
+      });
   if (wall_floor)
     for (std::int32_t k = 0; k < d.size(); ++k)
       if (d.position(1, k) < d.radius[k]) push(k, stiffness * (d.radius[k] - d.position(1, k)));
