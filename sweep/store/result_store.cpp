@@ -148,11 +148,15 @@ void ResultStore::finish_run(const FinishedRun& run, Clock::time_point now) {
   require_lease(db_, run.run_id, run.owner, "finish");
   // Rows of an earlier attempt cannot exist (they are only written here), but a run reset by
   // hand in SQL might still have some; the new ones replace them.
-  for (const char* table : {"drops", "results", "checkpoints"}) {
-    db_.reuse(fmt::format("DELETE FROM {} WHERE run_id = ?1", table))->bind_all(run.run_id).run();
+  for (const char* sql :
+       {"DELETE FROM drops WHERE run_id = ?1", "DELETE FROM results WHERE run_id = ?1",
+        "DELETE FROM checkpoints WHERE run_id = ?1"}) {
+    db_.reuse(sql)->bind_all(run.run_id).run();
   }
-  ReusedStatement insert_drop = db_.reuse(fmt::format(
-      "INSERT INTO drops (run_id, {}) VALUES (?1, {})", drop_column_list(), drop_placeholders(2)));
+  // The column list is fixed by drop_columns, so the text is built once per process.
+  static const std::string insert_drop_sql = fmt::format(
+      "INSERT INTO drops (run_id, {}) VALUES (?1, {})", drop_column_list(), drop_placeholders(2));
+  ReusedStatement insert_drop = db_.reuse(insert_drop_sql);
   for (const DropRecord& record : run.drops) {
     insert_drop->bind(1, std::string_view(run.run_id));
     bind_drop(*insert_drop, 2, record);
