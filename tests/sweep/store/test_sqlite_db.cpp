@@ -1,6 +1,7 @@
 // The RAII layer: opening, typed statements, transactions and busy handling on real files.
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
+#include <sqlite3.h>
 
 #include <cmath>
 #include <limits>
@@ -53,6 +54,45 @@ TEST(SqliteDb, StatementBindsAndReadsEveryType) {
   EXPECT_TRUE(std::isnan(select.column_double(4)));
   EXPECT_EQ(select.column_text(5), "null");
   EXPECT_FALSE(select.step());
+}
+
+// The connection's statement cache: one compiled statement per SQL text, handed back reset,
+// without stale bindings, and not busy, so a half-read SELECT holds no read snapshot.
+TEST(SqliteDb, ReusedStatementsComeBackResetAndUnbound) {
+  SqliteDb db(":memory:", OpenMode::read_write_create);
+  db.exec("CREATE TABLE t (v INTEGER); INSERT INTO t VALUES (1), (2), (3)");
+  const std::string sql = "SELECT v FROM t WHERE v >= ?1 ORDER BY v";
+  sqlite3_stmt* first = nullptr;
+  {
+    ReusedStatement select = db.reuse(sql);
+    select->bind_all(2);
+    ASSERT_TRUE(select->step());  // stopped half-way: rows remain
+    EXPECT_EQ(select->column_int(0), 2);
+    first = select->handle();
+  }
+  ReusedStatement again = db.reuse(sql);
+  EXPECT_EQ(again->handle(), first);  // the same compiled statement
+  EXPECT_EQ(sqlite3_stmt_busy(again->handle()), 0);
+  // Its parameter was cleared: NULL matches no row.
+  EXPECT_FALSE(again->step());
+}
+
+// A caller that asks for a statement another caller is still stepping gets its own.
+TEST(SqliteDb, ANestedReuseOfTheSameSqlGetsItsOwnStatement) {
+  SqliteDb db(":memory:", OpenMode::read_write_create);
+  db.exec("CREATE TABLE t (v INTEGER); INSERT INTO t VALUES (1), (2)");
+  const std::string sql = "SELECT v FROM t ORDER BY v";
+  ReusedStatement outer = db.reuse(sql);
+  ASSERT_TRUE(outer->step());
+  {
+    ReusedStatement inner = db.reuse(sql);
+    EXPECT_NE(inner->handle(), outer->handle());
+    ASSERT_TRUE(inner->step());
+    EXPECT_EQ(inner->column_int(0), 1);
+  }
+  // The outer one went on where it was.
+  ASSERT_TRUE(outer->step());
+  EXPECT_EQ(outer->column_int(0), 2);
 }
 
 TEST(SqliteDb, EmptyBlobIsNotNull) {
