@@ -1,12 +1,15 @@
 #include "sweep/cli/bench_sleeping.hpp"
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include <chrono>
 #include <cstdio>
 #include <optional>
+#include <string>
 #include <vector>
 
+#include "engine/measure/drop_measurement.hpp"
 #include "engine/protocol/runner.hpp"
 #include "sweep/cli/bench_scenes.hpp"
 
@@ -20,15 +23,30 @@ struct DropsCost {
   double simulated_s = 0;  // simulated time they took to settle
   double disk_steps = 0;   // Σ disks integrated per step
   std::int64_t steps = 0;
+  std::vector<DropRecord> records;  // the compared drops only: the accuracy of sleeping at N
   double per_drop() const { return wall_s / static_cast<double>(drops); }
   double per_simulated_s() const { return wall_s / simulated_s; }
   double mean_awake() const { return disk_steps / static_cast<double>(steps); }
+  double mean(double DropRecord::*field) const {
+    double sum = 0;
+    for (const auto& r : records) sum += r.*field;
+    return sum / static_cast<double>(records.size());
+  }
+  std::string avalanche_sizes() const {
+    std::vector<std::int64_t> sizes;
+    for (const auto& r : records) sizes.push_back(r.avalanche_size);
+    return fmt::format("{}", fmt::join(sizes, ", "));
+  }
 };
 
-DropsCost run_drops(Runner& runner, std::int64_t drops, bool progress) {
+DropsCost run_drops(Runner& runner, std::int64_t drops, bool progress, bool measure) {
   DropsCost c;
+  std::optional<DropMeasurement> m;
+  if (measure) m.emplace(runner.config());
   for (std::int64_t k = 0; k < drops; ++k) {
+    if (m) m->begin_event(runner.world());
     const DropEvent ev = runner.drop_one();
+    if (m) c.records.push_back(m->end_event(runner.world(), ev));
     c.drops += 1;
     c.wall_s += ev.wall_s;
     c.simulated_s += static_cast<double>(ev.steps) * runner.dt();
@@ -54,17 +72,17 @@ SceneConfig sleeping_heap(const SleepingBenchOptions& o, std::optional<double> s
 void run_sleeping_bench(const SleepingBenchOptions& o) {
   const SceneConfig with_sleep = sleeping_heap(o, std::nullopt);
   auto grower = make_runner(with_sleep);
-  const DropsCost grow = run_drops(*grower, o.grains, !o.json);
+  const DropsCost grow = run_drops(*grower, o.grains, !o.json, false);
   const std::vector<std::byte> state = grower->checkpoint();
   const auto disks = grower->world().disks.size();
 
   // The same state continued twice; a sleep speed of 0 wakes every grain on restore.
   auto asleep = make_runner(with_sleep);
   asleep->restore(state);
-  const DropsCost sleeping = run_drops(*asleep, o.compare_drops, false);
+  const DropsCost sleeping = run_drops(*asleep, o.compare_drops, false, true);
   auto awake = make_runner(sleeping_heap(o, 0));
   awake->restore(state);
-  const DropsCost all_awake = run_drops(*awake, o.compare_drops, false);
+  const DropsCost all_awake = run_drops(*awake, o.compare_drops, false, true);
 
   const double per_s_ratio = all_awake.per_simulated_s() / sleeping.per_simulated_s();
   const double per_drop_ratio = all_awake.per_drop() / sleeping.per_drop();
@@ -74,10 +92,16 @@ void run_sleeping_bench(const SleepingBenchOptions& o) {
         "\"compare_drops\": {}, \"sleeping_wall_per_drop_s\": {:.4f}, "
         "\"awake_wall_per_drop_s\": {:.4f}, \"sleeping_wall_per_simulated_s\": {:.4f}, "
         "\"awake_wall_per_simulated_s\": {:.4f}, \"sleeping_mean_awake_disks\": {:.1f}, "
-        "\"speedup_per_simulated_s\": {:.2f}, \"speedup_per_drop\": {:.2f}}}\n",
+        "\"speedup_per_simulated_s\": {:.2f}, \"speedup_per_drop\": {:.2f}, "
+        "\"sleeping_slope_deg\": {:.3f}, \"awake_slope_deg\": {:.3f}, "
+        "\"sleeping_slope_fit_deg\": {:.3f}, \"awake_slope_fit_deg\": {:.3f}, "
+        "\"sleeping_avalanche_sizes\": [{}], \"awake_avalanche_sizes\": [{}]}}\n",
         o.grains, disks, grow.wall_s, grow.simulated_s, o.compare_drops, sleeping.per_drop(),
         all_awake.per_drop(), sleeping.per_simulated_s(), all_awake.per_simulated_s(),
-        sleeping.mean_awake(), per_s_ratio, per_drop_ratio);
+        sleeping.mean_awake(), per_s_ratio, per_drop_ratio, sleeping.mean(&DropRecord::slope_deg),
+        all_awake.mean(&DropRecord::slope_deg), sleeping.mean(&DropRecord::slope_fit_deg),
+        all_awake.mean(&DropRecord::slope_fit_deg), sleeping.avalanche_sizes(),
+        all_awake.avalanche_sizes());
     return;
   }
   fmt::print(
@@ -85,11 +109,13 @@ void run_sleeping_bench(const SleepingBenchOptions& o) {
       "({:.1f} s simulated, {:.0f} of {} disks awake on average)\n",
       o.seed, o.grains, grow.wall_s, grow.simulated_s, grow.mean_awake(), disks);
   fmt::print("{} further drops from that state:\n", o.compare_drops);
-  fmt::print("  {:<12} {:>12} {:>22} {:>18}\n", "", "wall/drop s", "wall/simulated second",
-             "disks integrated");
+  fmt::print("  {:<12} {:>12} {:>22} {:>18} {:>10} {:>10}  {}\n", "", "wall/drop s",
+             "wall/simulated second", "disks integrated", "mean Φ", "mean Φ fit",
+             "avalanche sizes N_A");
   for (const auto& [name, c] : {std::pair{"sleeping", sleeping}, std::pair{"all awake", all_awake}})
-    fmt::print("  {:<12} {:>12.3f} {:>22.2f} {:>18.1f}\n", name, c.per_drop(), c.per_simulated_s(),
-               c.mean_awake());
+    fmt::print("  {:<12} {:>12.3f} {:>22.2f} {:>18.1f} {:>10.2f} {:>10.2f}  {}\n", name,
+               c.per_drop(), c.per_simulated_s(), c.mean_awake(), c.mean(&DropRecord::slope_deg),
+               c.mean(&DropRecord::slope_fit_deg), c.avalanche_sizes());
   fmt::print("speed-up of sleeping: {:.2f}x per simulated second, {:.2f}x per drop\n", per_s_ratio,
              per_drop_ratio);
 }

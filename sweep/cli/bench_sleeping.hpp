@@ -1,6 +1,7 @@
 // `sandpile bench --sleeping N`: what sleeping buys on a real heap (issue 6). A composite pile
 // is grown to N grains with sleeping (the wall time of that is the headline figure), then the
-// same further drops are run from its state twice: with sleeping, and with every grain awake.
+// same further drops are run from its state twice: with sleeping, and with every grain awake,
+// and measured (Φ, line fit, N_A), so the two branches also compare in accuracy.
 #pragma once
 
 #include <cstdint>
