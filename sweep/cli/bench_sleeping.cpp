@@ -92,16 +92,17 @@ void run_sleeping_bench(const SleepingBenchOptions& o) {
         "\"compare_drops\": {}, \"sleeping_wall_per_drop_s\": {:.4f}, "
         "\"awake_wall_per_drop_s\": {:.4f}, \"sleeping_wall_per_simulated_s\": {:.4f}, "
         "\"awake_wall_per_simulated_s\": {:.4f}, \"sleeping_mean_awake_disks\": {:.1f}, "
+        "\"awake_mean_awake_disks\": {:.1f}, "
         "\"speedup_per_simulated_s\": {:.2f}, \"speedup_per_drop\": {:.2f}, "
         "\"sleeping_slope_deg\": {:.3f}, \"awake_slope_deg\": {:.3f}, "
         "\"sleeping_slope_fit_deg\": {:.3f}, \"awake_slope_fit_deg\": {:.3f}, "
         "\"sleeping_avalanche_sizes\": [{}], \"awake_avalanche_sizes\": [{}]}}\n",
         o.grains, disks, grow.wall_s, grow.simulated_s, o.compare_drops, sleeping.per_drop(),
         all_awake.per_drop(), sleeping.per_simulated_s(), all_awake.per_simulated_s(),
-        sleeping.mean_awake(), per_s_ratio, per_drop_ratio, sleeping.mean(&DropRecord::slope_deg),
-        all_awake.mean(&DropRecord::slope_deg), sleeping.mean(&DropRecord::slope_fit_deg),
-        all_awake.mean(&DropRecord::slope_fit_deg), sleeping.avalanche_sizes(),
-        all_awake.avalanche_sizes());
+        sleeping.mean_awake(), all_awake.mean_awake(), per_s_ratio, per_drop_ratio,
+        sleeping.mean(&DropRecord::slope_deg), all_awake.mean(&DropRecord::slope_deg),
+        sleeping.mean(&DropRecord::slope_fit_deg), all_awake.mean(&DropRecord::slope_fit_deg),
+        sleeping.avalanche_sizes(), all_awake.avalanche_sizes());
     return;
   }
   fmt::print(

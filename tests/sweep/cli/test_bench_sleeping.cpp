@@ -1,0 +1,66 @@
+// `sandpile bench --sleeping`: the same heap continued with and without sleeping. The branch
+// without sleeping must integrate every disk, the sleeping one far fewer, and both must be
+// measured on every compared drop.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <regex>
+#include <string>
+
+namespace {
+
+std::string run_bench(const std::string& args) {
+  const std::string cmd = std::string(SANDPILE_BINARY) + " bench " + args + " 2>&1";
+  std::FILE* pipe = popen(cmd.c_str(), "r");
+  if (pipe == nullptr) return {};
+  std::string out;
+  char buf[4096];
+  while (const auto n = std::fread(buf, 1, sizeof buf, pipe)) out.append(buf, n);
+  EXPECT_EQ(pclose(pipe), 0) << out;
+  return out;
+}
+
+double number(const std::string& json, const std::string& key) {
+  std::smatch m;
+  const std::regex re("\"" + key + "\": (-?[0-9.eE+-]+)");
+  if (!std::regex_search(json, m, re)) {
+    ADD_FAILURE() << key << " missing in " << json;
+    return NAN;
+  }
+  return std::stod(m[1]);
+}
+
+std::size_t list_length(const std::string& json, const std::string& key) {
+  std::smatch m;
+  const std::regex re("\"" + key + "\": \\[([^\\]]*)\\]");
+  if (!std::regex_search(json, m, re)) {
+    ADD_FAILURE() << key << " missing in " << json;
+    return 0;
+  }
+  const std::string items = m[1];
+  return items.empty() ? 0
+                       : 1 + static_cast<std::size_t>(std::count(items.begin(), items.end(), ','));
+}
+
+TEST(BenchSleeping, ContinuesOneHeapWithAndWithoutSleepingAndMeasuresBoth) {
+  const auto json = run_bench("--sleeping 12 --compare-drops 2 --json");
+  // Composite grains of five disks on the default wide platform, which loses none of 12.
+  const double disks = number(json, "disks");
+  EXPECT_EQ(disks, 5 * 12);
+  // All awake: every disk of the heap, and the new grain's, is integrated at every step.
+  EXPECT_GE(number(json, "awake_mean_awake_disks"), disks + 5);
+  EXPECT_LT(number(json, "sleeping_mean_awake_disks"), number(json, "awake_mean_awake_disks"));
+  EXPECT_GT(number(json, "speedup_per_drop"), 1);
+  for (const auto* branch : {"sleeping", "awake"}) {
+    const std::string b = branch;
+    const double phi = number(json, b + "_slope_deg");
+    EXPECT_GT(phi, 5) << b;
+    EXPECT_LT(phi, 60) << b;
+    EXPECT_TRUE(std::isfinite(number(json, b + "_slope_fit_deg"))) << b;
+    EXPECT_EQ(list_length(json, b + "_avalanche_sizes"), 2u) << b;
+  }
+}
+
+}  // namespace
