@@ -41,7 +41,8 @@ endif()
 # 2: sleeping grains also wake when their support leaves; load no longer wakes them by default.
 # 3: sleeping defaults: wake and leave speeds 5 cm/s, sleep time 4 ms, the support check, and
 #    a sleeping disk is a fixed body (m_eff = the awake disk's mass) to an awake one.
-set(SANDPILE_MODEL_VERSION 3)
+# 4: an awake disk sliding along a sleeping one faster than 5 cm/s wakes it.
+set(SANDPILE_MODEL_VERSION 4)
 execute_process(COMMAND git describe --always --dirty WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
                 OUTPUT_VARIABLE SANDPILE_GIT_DESCRIBE OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
 if(NOT SANDPILE_GIT_DESCRIBE)

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cmath>
+#include <type_traits>
 
 #include "engine/effects/pair_laws.hpp"
 #include "engine/neighbors/verlet_list.hpp"
@@ -39,6 +40,8 @@ void add_disk_contacts(Disks& d, typename Laws::SpinState& spins, const Material
     if constexpr (Laws::needs_rotation)
       g.tangential_speed =
           dv.dot(tangent_of(n)) - (d.radius[i] * spins.omega[i] + d.radius[j] * spins.omega[j]);
+    else if constexpr (!std::is_same_v<std::remove_cvref_t<Hook>, NoContactHook>)
+      g.tangential_speed = dv.dot(tangent_of(n));  // for the hook's wake test only
     const PairForce pf = Laws::evaluate(g, mat);
     hook(i, j, g, pf);
     double fx = pf.normal * n.x(), fy = pf.normal * n.y();

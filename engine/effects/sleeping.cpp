@@ -94,9 +94,10 @@ void SleepState::on_contact(std::int32_t i, std::int32_t j, const ContactGeometr
   const bool sj = disk_asleep_[static_cast<std::size_t>(j)] != 0;
   if (si == sj) return;
   const auto sleeper = si ? i : j;
-  // The sleeping disk's own velocity is zero, so normal_speed is the awake disk's: negative
-  // when it closes in, positive when it leaves.
-  if (-g.normal_speed > params_.wake_speed_m_s || g.normal_speed > params_.leave_speed_m_s) {
+  // The sleeping disk's own velocity and spin are zero, so the contact's speeds are the awake
+  // disk's: normal_speed negative when it closes in, positive when it leaves.
+  if (-g.normal_speed > params_.wake_speed_m_s || g.normal_speed > params_.leave_speed_m_s ||
+      std::abs(g.tangential_speed) > params_.slide_speed_m_s) {
     wake_request(sleeper, w);
     return;
   }

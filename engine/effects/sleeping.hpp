@@ -1,8 +1,9 @@
 // Sleeping: resting grains are not integrated and pairs of two sleeping grains are not
 // evaluated, so a drop costs what the grains it disturbs cost (Box2D's sleeping, per grain).
 // A grain falls asleep after its disks have all been slower than a threshold for a while; it
-// wakes when an awake disk runs into it or presses on it hard, and the waking spreads as far
-// as the disturbance goes, since each woken grain can wake its own neighbours.
+// wakes when an awake disk runs into it, leaves it or slides along it fast enough (or, if
+// asked, presses on it hard), and the waking spreads as far as the disturbance goes, since
+// each woken grain can wake its own neighbours.
 #pragma once
 
 #include <cstdint>
@@ -25,6 +26,10 @@ struct SleepParams {
   // above the few mm/s at which an impact's elastic waves rattle a heap: at 5 mm/s they woke
   // most of a 100-grain heap at every drop (studies/sleeping/README.md).
   double leave_speed_m_s = 5e-2;
+  // … and so does one sliding along it faster than this. A sleeper is rigid: without this, a
+  // grain running down the flank glides over a frozen surface that neither yields nor is
+  // dislodged, and the avalanches it would trigger are lost (studies/sleeping/README.md).
+  double slide_speed_m_s = 5e-2;
   // A normal force above this × the sleeping grain's weight wakes it too; 0 = off. Off by
   // default: a resting grain deep in a heap carries many weights, so any factor would wake
   // every sleeper under an awake grain.
@@ -62,8 +67,8 @@ class SleepState {
 
   std::int64_t wakes() const { return wakes_; }  // grains woken so far (diagnostics)
 
-  // The contact hook: an awake disk i hitting or leaving sleeping disk j (or the reverse)
-  // wakes j's grain.
+  // The contact hook: an awake disk i hitting, leaving or sliding along sleeping disk j (or
+  // the reverse) wakes j's grain.
   void on_contact(std::int32_t i, std::int32_t j, const ContactGeometry& g, const PairForce& f,
                   const World& w);
   // Wakes the grains hit during this step; returns true if any woke, and woken_disks() then

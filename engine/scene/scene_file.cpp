@@ -112,6 +112,7 @@ void read_sleep(TableReader& t, SleepParams& p) {
   set_if(t.number("time", 0, inf), p.sleep_time_s);
   set_if(t.number("wake_speed", 0, inf, true), p.wake_speed_m_s);
   set_if(t.number("leave_speed", 0, inf, true), p.leave_speed_m_s);
+  set_if(t.number("slide_speed", 0, inf, true), p.slide_speed_m_s);
   set_if(t.number("wake_force", 0, inf), p.wake_force_factor);
   // Below 1: a resting grain with nothing on it is pushed up by exactly its weight, so a
   // fraction of 1 or more could wake it at every settle and the drop would never settle.

@@ -2,6 +2,8 @@
 // run with sleeping is still bit-identical.
 #include <gtest/gtest.h>
 
+#include "engine/effects/disk_contact.hpp"
+#include "engine/effects/normal_contact.hpp"
 #include "engine/effects/sleeping.hpp"
 #include "scene_fixtures.hpp"
 
@@ -145,9 +147,9 @@ class WakeRule : public ::testing::Test {
     state_.grain_asleep()[1] = 1;
     state_.rebuild_lists(world_);
   }
-  bool wakes(double normal_speed, double normal_force) {
+  bool wakes(double normal_speed, double normal_force, double tangential_speed = 0) {
     const auto i = world_.grains[0].first_disk, j = world_.grains[1].first_disk;
-    const ContactGeometry g{{0, 1}, 1e-6, normal_speed, 1e-6, 0};
+    const ContactGeometry g{{0, 1}, 1e-6, normal_speed, 1e-6, tangential_speed};
     state_.on_contact(i, j, g, PairForce{normal_force, 0}, world_);
     state_.apply_wakes(world_);
     return state_.grain_asleep()[1] == 0;
@@ -172,6 +174,43 @@ TEST_F(WakeRule, ClosingAndLeavingHaveTheirOwnThresholds) {
   state_.rebuild_lists(world_);
   EXPECT_FALSE(wakes(-0.05, 0));
   EXPECT_TRUE(wakes(0.05, 0));
+}
+
+// A grain running down the flank grazes the surface grains: its normal speed on them is small,
+// its sliding speed is not.
+TEST_F(WakeRule, AGrainSlidingAlongItWakesTheSleeper) {
+  EXPECT_TRUE(wakes(0, 0, -2 * params_.slide_speed_m_s));
+}
+
+TEST_F(WakeRule, ASlowSlideLeavesItAsleep) {
+  EXPECT_FALSE(wakes(0, 0, 0.5 * params_.slide_speed_m_s));
+}
+
+// Frictionless grains have no tangential force, but the contact loop must still hand the wake
+// hook their sliding speed: disk i moves along the contact, across the line of centres.
+TEST_F(WakeRule, TheFrictionlessContactLoopGivesTheHookTheSlidingSpeed) {
+  const auto i = world_.grains[0].first_disk, j = world_.grains[1].first_disk;
+  auto& d = world_.disks;
+  d.position.col(i) = d.position.col(j) + Eigen::Vector2d{0, 0.9 * (d.radius[i] + d.radius[j])};
+  d.velocity.col(j).setZero();
+  d.velocity.col(i) = Eigen::Vector2d{0.3, -0.01};  // n = +y from j to i, t = ẑ × n = −x
+  PairList pairs;
+  pairs.first = {i};
+  pairs.second = {j};
+  pairs.effective_mass = {d.mass[i]};
+  OverlapGuard guard;
+  NoSpins spins;
+  double seen = 0;
+  add_disk_contacts<PairLaws<NormalContact>>(
+      d, spins, Material{}, pairs, guard,
+      [&](std::int32_t a, std::int32_t b, const ContactGeometry& g, const PairForce& f) {
+        seen = g.tangential_speed;
+        state_.on_contact(a, b, g, f, world_);
+      });
+  EXPECT_DOUBLE_EQ(seen, -0.3);
+  // Closing at 1 cm/s alone would not wake it; sliding at 30 cm/s does.
+  state_.apply_wakes(world_);
+  EXPECT_EQ(state_.grain_asleep()[1], 0);
 }
 
 TEST_F(WakeRule, ASlowTouchLeavesItAsleep) {
