@@ -131,7 +131,8 @@ void register_bench_command(CLI::App& app) {
   auto* sleeping =
       cmd->add_option("--sleeping", o->sleeping.grains,
                       "Instead: grow a composite heap of N grains with sleeping, then compare "
-                      "further drops from it with sleeping and with every grain awake")
+                      "further drops from it with sleeping and with every grain awake: their "
+                      "cost, Φ and avalanche sizes")
           ->check(CLI::PositiveNumber);
   cmd->add_option("--compare-drops", o->sleeping.compare_drops,
                   "Drops compared after --sleeping's heap")
