@@ -51,6 +51,7 @@ FigureSection reproduce_fig2(const ReproduceContext& ctx, const std::vector<std:
     q.bind_all(std::string_view(study));
     while (q.step()) {
       const std::string run = q.column_text(0), model = q.column_text(3);
+      if (!ctx.run_ids.empty() && !ctx.run_ids.contains(run)) continue;  // another model version
       const auto drop = q.column_int(1);
       const bool round = is_round(model);
       const bool wanted = round ? (drop == sizes.round_small || drop == sizes.round_large)
@@ -141,7 +142,7 @@ FigureSection reproduce_fig3(const ReproduceContext& ctx, const std::vector<std:
     return missing_section(FigureId::fig3, heading, "the database does not exist yet");
   auto reader = analysis::db::ResultsReader::open(ctx.database);
   if (!reader) return missing_section(FigureId::fig3, heading, reader.error().message);
-  const StudyRuns selected = done_runs_of(*reader, studies);
+  const StudyRuns selected = done_runs_of(*reader, studies, ctx.run_ids);
   if (selected.runs.empty())
     return missing_section(FigureId::fig3, heading, "no done runs of its studies yet");
   auto e = analysis::db::load_slope_ensembles(*reader, selected.runs, transient_fraction);

@@ -34,7 +34,7 @@ analysis::Result<std::vector<PlatformSeries>> load_series(const ReproduceContext
     return analysis::AnalysisError{"the database does not exist yet"};
   auto reader = analysis::db::ResultsReader::open(ctx.database);
   if (!reader) return reader.error();
-  const StudyRuns selected = done_runs_of(*reader, studies);
+  const StudyRuns selected = done_runs_of(*reader, studies, ctx.run_ids);
   if (selected.runs.empty()) return analysis::AnalysisError{"no done runs of its studies yet"};
   for (const auto& m : selected.missing) missing += (missing.empty() ? "" : ", ") + m;
   std::vector<PlatformSeries> out;

@@ -108,7 +108,7 @@ FigureSection reproduce_fig11(const ReproduceContext& ctx,
     return missing_section(FigureId::fig11, heading, "the database does not exist yet");
   auto reader = db::ResultsReader::open(ctx.database);
   if (!reader) return missing_section(FigureId::fig11, heading, reader.error().message);
-  const StudyRuns selected = done_runs_of(*reader, studies);
+  const StudyRuns selected = done_runs_of(*reader, studies, ctx.run_ids);
   if (selected.runs.empty())
     return missing_section(FigureId::fig11, heading, "no done runs of its studies yet");
   auto e = db::load_slope_ensembles(*reader, selected.runs, transient_fraction);

@@ -20,12 +20,19 @@ std::string ReproduceContext::plot(const analysis::PlotSpec& spec, const std::st
   return fmt::format("![{}]({})", alt, link(files->png));
 }
 
-StudyRuns done_runs_of(analysis::db::ResultsReader& reader,
-                       const std::vector<std::string>& studies) {
+StudyRuns done_runs_of(analysis::db::ResultsReader& reader, const std::vector<std::string>& studies,
+                       const std::set<std::string>& run_ids) {
   StudyRuns out;
   for (const auto& study : studies) {
     auto runs = reader.select_runs({study, {}});
     if (!runs) {
+      out.missing.push_back(study);
+      continue;
+    }
+    std::erase_if(*runs, [&](const analysis::db::RunRow& r) {
+      return !run_ids.empty() && !run_ids.contains(r.id);
+    });
+    if (runs->empty()) {
       out.missing.push_back(study);
       continue;
     }

@@ -4,6 +4,7 @@
 
 #include <filesystem>
 #include <optional>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -37,6 +38,10 @@ struct ReproduceContext {
   std::filesystem::path report_dir;      // where REPORT*.md goes
   std::filesystem::path figures_dir;     // report_dir / figures-<variant>
   std::vector<std::string> study_names;  // per figure study file, filled when loaded
+  // The run ids of the loaded studies as this build plans them. A store may also hold runs of
+  // the same studies from another model version (other ids); those are not this model's
+  // results and are left out. Empty: every done run of the studies counts.
+  std::set<std::string> run_ids;
   unsigned threads = 1;
   std::size_t bootstrap_replicates = 1000;
 
@@ -53,8 +58,8 @@ struct StudyRuns {
   std::vector<analysis::db::RunRow> runs;
   std::vector<std::string> missing;  // studies with no done run in the database
 };
-StudyRuns done_runs_of(analysis::db::ResultsReader& reader,
-                       const std::vector<std::string>& studies);
+StudyRuns done_runs_of(analysis::db::ResultsReader& reader, const std::vector<std::string>& studies,
+                       const std::set<std::string>& run_ids);
 
 // A figure section that could not be computed: its heading and the reason, no rows.
 FigureSection missing_section(FigureId id, const std::string& heading, const std::string& why);

@@ -112,6 +112,8 @@ void run(const Options& o) {
   ctx.figures_dir = out / figures_dir_name(variant);
   ctx.threads = threads;
   ctx.bootstrap_replicates = o.bootstrap;
+  for (const auto& s : studies)
+    for (const auto& run : s.study.runs) ctx.run_ids.insert(run.id);
   ReportInputs report;
   report.variant = variant;
   report.command = command_text(o, variant);

@@ -12,6 +12,7 @@
 
 #include "../temp_dir.hpp"
 #include "analysis/reproduce/report_writer.hpp"
+#include "sweep/store/sqlite_db.hpp"
 
 namespace sandpile::reproduce {
 namespace {
@@ -61,6 +62,30 @@ TEST(Reproduce, TinyReportRegeneratesIdentically) {
   EXPECT_NE(first.find("1 / 1 | 0 | 16 |"), std::string::npos) << "runs done, drops";
   EXPECT_TRUE(std::filesystem::exists(out / "figures-ci/fig10-shape-value.png"));
   EXPECT_TRUE(std::filesystem::exists(out / "figures-ci/fig11-slope-vs-shape.png"));
+
+  // The same store after an upgrade still holds the study's runs of the old model version,
+  // under other ids. They are not this model's results: the report must not change.
+  {
+    store::SqliteDb store = store::open_store(db);
+    store.exec(
+        "CREATE TEMP TABLE old_run AS SELECT * FROM runs WHERE status = 'done' LIMIT 1;"
+        "CREATE TEMP TABLE old_sr AS SELECT study, position FROM study_runs WHERE run_id = "
+        "(SELECT id FROM old_run);"
+        "CREATE TEMP TABLE old_drops AS SELECT * FROM drops WHERE run_id = (SELECT id FROM "
+        "old_run);"
+        "UPDATE old_run SET id = 'an-older-model-version';"
+        "UPDATE old_drops SET run_id = 'an-older-model-version', slope_deg = slope_deg + 20;"
+        "INSERT INTO runs SELECT * FROM old_run;"
+        "INSERT INTO study_runs (study, run_id, position) SELECT study, "
+        "'an-older-model-version', position FROM old_sr;"
+        "INSERT INTO drops SELECT * FROM old_drops;");
+    auto copied =
+        store.prepare("SELECT count(*) FROM drops WHERE run_id = 'an-older-model-version'");
+    ASSERT_TRUE(copied.step());
+    ASSERT_GT(copied.column_int(0), 0);
+  }
+  ASSERT_EQ(std::system((base + " --no-run").c_str()), 0);
+  EXPECT_EQ(read(out / "REPORT-ci.md"), first);
 }
 
 TEST(Reproduce, UnknownFigureIsRefusedBeforeAnythingRuns) {
