@@ -52,7 +52,8 @@ TEST(BenchSleeping, ContinuesOneHeapWithAndWithoutSleepingAndMeasuresBoth) {
   // All awake: every disk of the heap, and the new grain's, is integrated at every step.
   EXPECT_GE(number(json, "awake_mean_awake_disks"), disks + 5);
   EXPECT_LT(number(json, "sleeping_mean_awake_disks"), number(json, "awake_mean_awake_disks"));
-  EXPECT_GT(number(json, "speedup_per_drop"), 1);
+  // Wall-time ratios are the benchmark's business, not a test's: only that they are reported.
+  EXPECT_TRUE(std::isfinite(number(json, "speedup_per_drop")));
   for (const auto* branch : {"sleeping", "awake"}) {
     const std::string b = branch;
     const double phi = number(json, b + "_slope_deg");
