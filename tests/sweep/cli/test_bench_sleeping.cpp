@@ -6,7 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <regex>
+#include <cstdlib>
 #include <string>
 
 namespace {
@@ -22,26 +22,28 @@ std::string run_bench(const std::string& args) {
   return out;
 }
 
+// The text after `"key": ` in the one-line JSON, or npos. (No std::regex: GCC 12 warns inside it
+// under the sanitizer build, and warnings are errors.)
+std::size_t value_at(const std::string& json, const std::string& key) {
+  const std::string tag = "\"" + key + "\": ";
+  const auto at = json.find(tag);
+  if (at == std::string::npos) ADD_FAILURE() << key << " missing in " << json;
+  return at == std::string::npos ? at : at + tag.size();
+}
+
 double number(const std::string& json, const std::string& key) {
-  std::smatch m;
-  const std::regex re("\"" + key + "\": (-?[0-9.eE+-]+)");
-  if (!std::regex_search(json, m, re)) {
-    ADD_FAILURE() << key << " missing in " << json;
-    return NAN;
-  }
-  return std::stod(m[1]);
+  const auto at = value_at(json, key);
+  return at == std::string::npos ? NAN : std::strtod(json.c_str() + at, nullptr);
 }
 
 std::size_t list_length(const std::string& json, const std::string& key) {
-  std::smatch m;
-  const std::regex re("\"" + key + "\": \\[([^\\]]*)\\]");
-  if (!std::regex_search(json, m, re)) {
-    ADD_FAILURE() << key << " missing in " << json;
-    return 0;
-  }
-  const std::string items = m[1];
-  return items.empty() ? 0
-                       : 1 + static_cast<std::size_t>(std::count(items.begin(), items.end(), ','));
+  const auto at = value_at(json, key);
+  if (at == std::string::npos || json[at] != '[') return 0;
+  const auto end = json.find(']', at);
+  if (end == at + 1) return 0;
+  return 1 +
+         static_cast<std::size_t>(std::count(json.begin() + static_cast<std::ptrdiff_t>(at),
+                                             json.begin() + static_cast<std::ptrdiff_t>(end), ','));
 }
 
 TEST(BenchSleeping, ContinuesOneHeapWithAndWithoutSleepingAndMeasuresBoth) {
