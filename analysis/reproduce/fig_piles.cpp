@@ -51,7 +51,7 @@ FigureSection reproduce_fig2(const ReproduceContext& ctx, const std::vector<std:
     q.bind_all(std::string_view(study));
     while (q.step()) {
       const std::string run = q.column_text(0), model = q.column_text(3);
-      if (!ctx.run_ids.empty() && !ctx.run_ids.contains(run)) continue;  // another model version
+      if (!ctx.run_ids.contains(run)) continue;  // another model version
       const auto drop = q.column_int(1);
       const bool round = is_round(model);
       const bool wanted = round ? (drop == sizes.round_small || drop == sizes.round_large)

@@ -29,9 +29,7 @@ StudyRuns done_runs_of(analysis::db::ResultsReader& reader, const std::vector<st
       out.missing.push_back(study);
       continue;
     }
-    std::erase_if(*runs, [&](const analysis::db::RunRow& r) {
-      return !run_ids.empty() && !run_ids.contains(r.id);
-    });
+    std::erase_if(*runs, [&](const analysis::db::RunRow& r) { return !run_ids.contains(r.id); });
     if (runs->empty()) {
       out.missing.push_back(study);
       continue;

@@ -40,7 +40,7 @@ struct ReproduceContext {
   std::vector<std::string> study_names;  // per figure study file, filled when loaded
   // The run ids of the loaded studies as this build plans them. A store may also hold runs of
   // the same studies from another model version (other ids); those are not this model's
-  // results and are left out. Empty: every done run of the studies counts.
+  // results and are left out.
   std::set<std::string> run_ids;
   unsigned threads = 1;
   std::size_t bootstrap_replicates = 1000;
