@@ -12,6 +12,7 @@ std::int32_t SleepState::sleeping_grains() const {
 }
 
 void SleepState::rebuild_lists(const World& w) {
+  held_.resize(w.grains.size(), 0);  // a restored state: holds end with each drop, so none
   disk_asleep_.assign(static_cast<std::size_t>(w.disks.size()), 0);
   awake_disks_.clear();
   awake_grains_.clear();
@@ -38,11 +39,31 @@ void SleepState::remove(const std::vector<bool>& removed, const World& w) {
     if (removed[g]) continue;
     grain_asleep_[out] = grain_asleep_[g];
     quiet_since_[out] = quiet_since_[g];
+    held_[out] = held_[g];
     ++out;
   }
   grain_asleep_.resize(out);
   quiet_since_.resize(out);
+  held_.resize(out);
   rebuild_lists(w);
+}
+
+bool SleepState::in_balance(const World& w, const Grain& gr) const {
+  const double b = params_.balance_fraction;
+  if (b <= 0) return true;
+  const auto& d = w.disks;
+  const auto disks = d.position.middleCols(gr.first_disk, gr.disk_count);
+  const auto forces = d.force.middleCols(gr.first_disk, gr.disk_count);
+  const Eigen::Vector2d centre =
+      disks * d.mass.segment(gr.first_disk, gr.disk_count).matrix() / gr.mass_kg;
+  // The springs inside the grain are central and cancel in both sums.
+  double torque = 0;
+  for (Eigen::Index k = 0; k < disks.cols(); ++k) {
+    const Eigen::Vector2d arm = disks.col(k) - centre;
+    torque += arm.x() * forces(1, k) - arm.y() * forces(0, k);
+  }
+  const double weight = gr.mass_kg * gravity_;
+  return forces.rowwise().sum().norm() <= b * weight && std::abs(torque) <= b * weight * gr.size_m;
 }
 
 bool SleepState::update(World& w, Spins* spins, Integrator& integ, double now_s) {
@@ -59,12 +80,12 @@ bool SleepState::update(World& w, Spins* spins, Integrator& integ, double now_s)
       quiet = s2 < v2;
     }
     auto& since = quiet_since_[static_cast<std::size_t>(g)];
-    if (!quiet) {
+    if (!quiet || held_[static_cast<std::size_t>(g)]) {
       since = -1;
       continue;
     }
     if (since < 0) since = now_s;
-    if (now_s - since < params_.sleep_time_s) continue;
+    if (now_s - since < params_.sleep_time_s || !in_balance(w, gr)) continue;
     grain_asleep_[static_cast<std::size_t>(g)] = 1;
     since = -1;
     any = true;
@@ -129,17 +150,37 @@ bool SleepState::apply_wakes(const World& w) {
   return !woken_disks_.empty();
 }
 
-bool SleepState::wake_unsupported(const World& w, double stiffness, bool wall_floor,
-                                  VerletList& all_pairs) {
-  if (params_.support_fraction <= 0) return false;
+bool SleepState::wake_unbalanced(const World& w, double stiffness, bool wall_floor,
+                                 VerletList& all_pairs) {
+  const double b = params_.balance_fraction;
+  if (params_.support_fraction <= 0 && b <= 0) return false;
   if (std::find(grain_asleep_.begin(), grain_asleep_.end(), 1) == grain_asleep_.end()) return false;
   const auto& d = w.disks;
-  // Upward push of the contacts on each grain, counting only contacts that push up, so a load
-  // from above (which the frozen contacts below never felt) does not read as lost support.
-  std::vector<double> lift(w.grains.size(), 0.0);
-  auto push = [&](std::int32_t k, double fy) {
-    const auto g = static_cast<std::size_t>(d.grain[static_cast<std::size_t>(k)]);
-    if (grain_asleep_[g] && fy > 0) lift[g] += fy;
+  const auto grains = static_cast<Eigen::Index>(w.grains.size());
+  // The elastic contact force on each sleeping grain, its torque about the grain's centre of
+  // mass, and the upward push of the contacts that push up: a load from above, which the
+  // frozen contacts below never felt, does not then read as lost support. Damping is left
+  // out: every disk is slower than v_rest when this runs.
+  Eigen::Matrix2Xd force = Eigen::Matrix2Xd::Zero(2, grains);
+  Eigen::ArrayXd lift = Eigen::ArrayXd::Zero(grains);
+  Eigen::Matrix2Xd centre = Eigen::Matrix2Xd::Zero(2, grains);
+  Eigen::ArrayXd torque = Eigen::ArrayXd::Zero(grains);
+  for (Eigen::Index g = 0; g < grains; ++g) {
+    if (!grain_asleep_[static_cast<std::size_t>(g)]) continue;
+    const auto& gr = w.grains[static_cast<std::size_t>(g)];
+    for (std::int32_t k = gr.first_disk; k < gr.first_disk + gr.disk_count; ++k)
+      centre.col(g) += d.mass[k] * d.position.col(k);
+    centre.col(g) /= gr.mass_kg;
+  }
+  auto push = [&](std::int32_t k, const Eigen::Vector2d& f) {
+    const Eigen::Index g = d.grain[static_cast<std::size_t>(k)];
+    if (!grain_asleep_[static_cast<std::size_t>(g)]) return;
+    force.col(g) += f;
+    lift(g) += std::max(f.y(), 0.0);
+    // A normal force acts along the line of centres, so the disk's centre is as good a lever
+    // point as the contact point.
+    const Eigen::Vector2d arm = d.position.col(k) - centre.col(g);
+    torque(g) += arm.x() * f.y() - arm.y() * f.x();
   };
   all_pairs.invalidate();
   all_pairs.update(w, w.platform.has_value());
@@ -150,19 +191,30 @@ bool SleepState::wake_unsupported(const World& w, double stiffness, bool wall_fl
         if (d.grain[static_cast<std::size_t>(i)] == d.grain[static_cast<std::size_t>(j)] ||
             !(dist > 0))
           return;
-        const double fy = stiffness * overlap * offset.y() / dist;  // on i; j gets −fy
-        push(i, fy);
-        push(j, -fy);
+        const Eigen::Vector2d f = stiffness * overlap / dist * offset;  // on i; j gets −f
+        push(i, f);
+        push(j, -f);
       },
       [&](std::int32_t k, const Eigen::Vector2d& offset, double dist, double overlap) {
-        if (dist > 0) push(k, stiffness * overlap * offset.y() / dist);
+        if (dist > 0) push(k, stiffness * overlap / dist * offset);
       });
   if (wall_floor)
     for (std::int32_t k = 0; k < d.size(); ++k)
-      if (d.position(1, k) < d.radius[k]) push(k, stiffness * (d.radius[k] - d.position(1, k)));
-  for (std::size_t g = 0; g < w.grains.size(); ++g)
-    if (grain_asleep_[g] && lift[g] < params_.support_fraction * w.grains[g].mass_kg * gravity_)
+      if (d.position(1, k) < d.radius[k])
+        push(k, Eigen::Vector2d(0, stiffness * (d.radius[k] - d.position(1, k))));
+  for (Eigen::Index g = 0; g < grains; ++g) {
+    if (!grain_asleep_[static_cast<std::size_t>(g)]) continue;
+    const auto& gr = w.grains[static_cast<std::size_t>(g)];
+    const double weight = gr.mass_kg * gravity_;
+    const Eigen::Vector2d net = force.col(g) - Eigen::Vector2d(0, weight);
+    const bool unsupported = lift(g) < params_.support_fraction * weight;
+    const bool unbalanced =
+        b > 0 && (net.norm() > b * weight || std::abs(torque(g)) > b * weight * gr.size_m);
+    if (unsupported || unbalanced) {
       wake_.push_back(static_cast<std::int32_t>(g));
+      if (b > 0) held_[static_cast<std::size_t>(g)] = 1;
+    }
+  }
   return apply_wakes(w);
 }
 

@@ -39,6 +39,14 @@ struct SleepParams {
   // body, so one whose support slid away below leave_speed would otherwise hang in the air.
   // 0 = off.
   double support_fraction = 0.5;
+  // Off (0) by default, for its cost (studies/sleeping/README.md). A grain is in balance when
+  // its contacts and weight leave a net force of at most this × its weight and a net torque of
+  // at most this × its weight × its size. Only a grain in balance falls asleep, and a drop is
+  // settled only when every sleeping grain is still in balance: the others wake and stay awake
+  // for the rest of the drop. A sleeper is rigid: one loaded after it fell asleep carries the
+  // load without passing it on, and one frozen while it vibrates on its stiff contacts keeps
+  // forces of up to several weights, so that the heap stores a slope it cannot hold.
+  double balance_fraction = 0;
 };
 
 struct Sleeping {
@@ -61,8 +69,9 @@ class SleepState {
   // After World::remove_grains with the same flags.
   void remove(const std::vector<bool>& removed, const World& w);
 
-  // Puts to sleep the grains that have been quiet long enough (their disks stop, their
-  // history is cleared). Returns true if any fell asleep.
+  // Puts to sleep the grains that have been quiet long enough and are in balance (their disks
+  // stop, their history is cleared). Returns true if any fell asleep. w.disks.force must hold
+  // this step's forces.
   bool update(World& w, Spins* spins, Integrator& integ, double now_s);
 
   std::int64_t wakes() const { return wakes_; }  // grains woken so far (diagnostics)
@@ -76,9 +85,17 @@ class SleepState {
   bool apply_wakes(const World& w);
   const std::vector<std::int32_t>& woken_disks() const { return woken_disks_; }
   // Wakes the sleeping grains that their contacts (other grains, platform, a wall floor at
-  // y = 0) do not hold up (support_fraction); `all_pairs` is scratch for a full pair search.
-  // One O(N) pass, made when a drop is about to be called settled. Returns true if any woke.
-  bool wake_unsupported(const World& w, double stiffness, bool wall_floor, VerletList& all_pairs);
+  // y = 0) do not hold up (support_fraction) or, if balance_fraction is set, leave out of
+  // balance; `all_pairs` is scratch for a full pair search. One O(N) pass, made when a drop is
+  // about to be called settled. Returns true if any woke.
+  //
+  // With balance_fraction set, the woken grains stay awake until release_holds(), at the end
+  // of the drop. A grain that has taken up a load presses it onto the sleepers under it and
+  // lifts off those above; were it to fall asleep again at once, the load would go back and
+  // forth between sleeping layers one check at a time, and the drop would not settle before
+  // its time cap.
+  bool wake_unbalanced(const World& w, double stiffness, bool wall_floor, VerletList& all_pairs);
+  void release_holds() { std::fill(held_.begin(), held_.end(), 0); }
 
   // Checkpoint state.
   const std::vector<std::uint8_t>& grain_asleep_view() const { return grain_asleep_; }
@@ -89,11 +106,16 @@ class SleepState {
 
  private:
   void wake_request(std::int32_t disk, const World& w);
+  // The grain's net force (weight included) and torque within balance_fraction. A disk slower
+  // than the sleep speed may still vibrate on its stiff contacts with forces of several
+  // weights; frozen at such a moment it would keep them.
+  bool in_balance(const World& w, const Grain& gr) const;
 
   SleepParams params_;
   double gravity_;  // m/s², for the weight in the wake test
   std::vector<std::uint8_t> grain_asleep_;
   std::vector<double> quiet_since_;  // s; −1 while the grain moves
+  std::vector<std::uint8_t> held_;   // woken by the balance check: kept awake for the drop
   std::vector<std::uint8_t> disk_asleep_;
   std::vector<std::int32_t> awake_disks_, awake_grains_;
   std::vector<std::int32_t> wake_, woken_disks_;

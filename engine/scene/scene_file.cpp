@@ -117,6 +117,8 @@ void read_sleep(TableReader& t, SleepParams& p) {
   // Below 1: a resting grain with nothing on it is pushed up by exactly its weight, so a
   // fraction of 1 or more could wake it at every settle and the drop would never settle.
   set_if(t.number("support", 0, 1, false, true), p.support_fraction);
+  // Below 1 too: a sleeper left with no contact at all is out of balance by its weight.
+  set_if(t.number("balance", 0, 1, false, true), p.balance_fraction);
 }
 
 BodySpec read_body(TableReader& t) {

@@ -94,8 +94,8 @@ class Simulation final : public Runner {
         if (quiet_since < 0) quiet_since = world_.time_s;
         if (world_.time_s - quiet_since >= dp.settle_window_s) {
           if constexpr (sleeping) {
-            if (sleep_.wake_unsupported(world_, config_.material.normal_stiffness,
-                                        S::template has<Walls>, support_pairs_)) {
+            if (sleep_.wake_unbalanced(world_, config_.material.normal_stiffness,
+                                       S::template has<Walls>, balance_pairs_)) {
               neighbors_.invalidate();
               quiet_since = -1;
               continue;
@@ -108,6 +108,7 @@ class Simulation final : public Runner {
         quiet_since = -1;
       }
     }
+    if constexpr (sleeping) sleep_.release_holds();
     ev.settle_time_s = (ev.settled ? quiet_since : world_.time_s) - t0;
     ev.steps = steps_ - steps0;
     ev.grains_lost = lost_grains_;
@@ -484,7 +485,7 @@ class Simulation final : public Runner {
   OverlapGuard guard_;
   DropPlacement placement_;
   [[no_unique_address]] std::conditional_t<sleeping, SleepState, NoSleep> sleep_;
-  VerletList support_pairs_{0.0};  // scratch of SleepState::wake_unsupported
+  VerletList balance_pairs_{0.0};  // scratch of SleepState::wake_unbalanced
   std::int64_t sleep_check_steps_ =
       std::max<std::int64_t>(1, std::llround(config_.drop.check_interval_s / integrator_.dt()));
   std::int64_t steps_ = 0;
