@@ -45,7 +45,7 @@ struct SleepParams {
   // settled only when every sleeping grain is still in balance: the others wake and stay awake
   // for the rest of the drop. A sleeper is rigid: one loaded after it fell asleep carries the
   // load without passing it on, and one frozen while it vibrates on its stiff contacts keeps
-  // forces of up to several weights, so that the heap stores a slope it cannot hold.
+  // forces of up to many weights, so that the heap stores a slope it cannot hold.
   double balance_fraction = 0;
 };
 
@@ -107,7 +107,7 @@ class SleepState {
  private:
   void wake_request(std::int32_t disk, const World& w);
   // The grain's net force (weight included) and torque within balance_fraction. A disk slower
-  // than the sleep speed may still vibrate on its stiff contacts with forces of several
+  // than the sleep speed may still vibrate on its stiff contacts with forces of many
   // weights; frozen at such a moment it would keep them.
   bool in_balance(const World& w, const Grain& gr) const;
 
