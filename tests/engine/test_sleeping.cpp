@@ -141,8 +141,9 @@ class BalanceCheck : public ::testing::Test {
     return t;
   }
   // Puts every grain to sleep and runs the check; returns who woke.
-  std::vector<bool> woken() {
-    SleepState state(balanced, 9.81);
+  std::vector<bool> woken() { return woken_with(balanced); }
+  std::vector<bool> woken_with(const SleepParams& params) {
+    SleepState state(params, 9.81);
     state.grow(w);
     std::fill(state.grain_asleep().begin(), state.grain_asleep().end(), 1);
     state.rebuild_lists(w);
@@ -208,6 +209,20 @@ TEST_F(BalanceCheck, AGrainPressedIntoTheHeapWakesWhatCarriesIt) {
   const auto awake = woken();
   expect_woken_around(under, awake);
   EXPECT_GT(std::count(awake.begin(), awake.end(), true), 1);
+}
+
+// Without the balance check (the default) only the support test runs: a lifted grain wakes
+// and nothing else, since the grains it rested on are still held up; a pressed one wakes none.
+TEST_F(BalanceCheck, TheDefaultSupportTestWakesOnlyAGrainLeftHanging) {
+  const World resting = w;
+  shift_top({0, 1e-3});
+  const auto lifted = woken_with(SleepParams{});
+  for (std::int32_t g = 0; g < w.grain_count(); ++g)
+    EXPECT_EQ(lifted[static_cast<std::size_t>(g)], g == top) << "grain " << g;
+  w = resting;
+  shift_top({0, -1e-5});
+  const auto pressed = woken_with(SleepParams{});
+  EXPECT_EQ(std::count(pressed.begin(), pressed.end(), true), 0);
 }
 
 // A grain the balance check woke does not fall asleep again before the drop ends, however
