@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "engine/measure/heap_measures.hpp"
 #include "engine/neighbors/overlapping_pairs.hpp"
 
 namespace sandpile {
@@ -157,26 +158,21 @@ bool SleepState::wake_unbalanced(const World& w, double stiffness, bool wall_flo
   if (std::find(grain_asleep_.begin(), grain_asleep_.end(), 1) == grain_asleep_.end()) return false;
   const auto& d = w.disks;
   const auto grains = static_cast<Eigen::Index>(w.grains.size());
-  // The elastic contact force on each sleeping grain, its torque about the grain's centre of
-  // mass, and the upward push of the contacts that push up: a load from above, which the
-  // frozen contacts below never felt, does not then read as lost support. Damping is left
-  // out: every disk is slower than v_rest when this runs.
-  Eigen::Matrix2Xd force = Eigen::Matrix2Xd::Zero(2, grains);
+  // The upward push of the contacts on each sleeping grain, counting only contacts that push
+  // up: a load from above, which the frozen contacts below never felt, does not then read as
+  // lost support. For the balance check also the whole elastic contact force and its torque
+  // about the grain's centre of mass. Damping is left out: every disk is slower than v_rest
+  // when this runs.
   Eigen::ArrayXd lift = Eigen::ArrayXd::Zero(grains);
-  Eigen::Matrix2Xd centre = Eigen::Matrix2Xd::Zero(2, grains);
+  Eigen::Matrix2Xd force = Eigen::Matrix2Xd::Zero(2, grains);
   Eigen::ArrayXd torque = Eigen::ArrayXd::Zero(grains);
-  for (Eigen::Index g = 0; g < grains; ++g) {
-    if (!grain_asleep_[static_cast<std::size_t>(g)]) continue;
-    const auto& gr = w.grains[static_cast<std::size_t>(g)];
-    for (std::int32_t k = gr.first_disk; k < gr.first_disk + gr.disk_count; ++k)
-      centre.col(g) += d.mass[k] * d.position.col(k);
-    centre.col(g) /= gr.mass_kg;
-  }
+  const Eigen::Matrix2Xd centre = b > 0 ? grain_centres(w) : Eigen::Matrix2Xd();
   auto push = [&](std::int32_t k, const Eigen::Vector2d& f) {
     const Eigen::Index g = d.grain[static_cast<std::size_t>(k)];
     if (!grain_asleep_[static_cast<std::size_t>(g)]) return;
-    force.col(g) += f;
     lift(g) += std::max(f.y(), 0.0);
+    if (b <= 0) return;
+    force.col(g) += f;
     // A normal force acts along the line of centres, so the disk's centre is as good a lever
     // point as the contact point.
     const Eigen::Vector2d arm = d.position.col(k) - centre.col(g);
