@@ -108,7 +108,8 @@ void read_measure(TableReader& t, MeasureParams& m) {
 }
 
 void read_sleep(TableReader& t, SleepParams& p) {
-  set_if(t.number("speed", 0, inf, true), p.sleep_speed_m_s);
+  // 0 lets nothing sleep: the same scene integrated in full, the control of a sleeping study.
+  set_if(t.number("speed", 0, inf), p.sleep_speed_m_s);
   set_if(t.number("time", 0, inf), p.sleep_time_s);
   set_if(t.number("wake_speed", 0, inf, true), p.wake_speed_m_s);
   set_if(t.number("leave_speed", 0, inf, true), p.leave_speed_m_s);

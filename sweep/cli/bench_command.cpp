@@ -139,6 +139,12 @@ void register_bench_command(CLI::App& app) {
       ->check(CLI::PositiveNumber)
       ->needs(sleeping);
   cmd->add_option("--seed", o->sleeping.seed, "Seed of --sleeping's heap")->needs(sleeping);
+  cmd->add_option("--scene", o->sleeping.scene_file,
+                  "Scene file of --sleeping's heap instead of the built-in one (composite, "
+                  "L/r = 4, Gear-6, default thresholds); its grain count and seed are replaced "
+                  "and sleeping is added")
+      ->check(CLI::ExistingFile)
+      ->needs(sleeping);
   cmd->callback([o, sleeping] {
     if (sleeping->count() > 0) {
       o->sleeping.json = o->json;

@@ -11,6 +11,7 @@
 
 #include "engine/measure/drop_measurement.hpp"
 #include "engine/protocol/runner.hpp"
+#include "engine/scene/scene_file.hpp"
 #include "sweep/cli/bench_scenes.hpp"
 
 namespace sandpile::cli {
@@ -60,8 +61,11 @@ DropsCost run_drops(Runner& runner, std::int64_t drops, bool progress, bool meas
 
 // sleep_speed replaces the default sleep speed when given.
 SceneConfig sleeping_heap(const SleepingBenchOptions& o, std::optional<double> sleep_speed) {
-  SceneConfig c = heap_scene(o.grains + o.compare_drops, o.seed, "gear6");
-  c.source = "bench:sleeping-heap";
+  SceneConfig c =
+      o.scene_file.empty() ? heap_scene(0, o.seed, "gear6") : parse_scene_file(o.scene_file);
+  if (o.scene_file.empty()) c.source = "bench:sleeping-heap";
+  c.drop.grains = o.grains + o.compare_drops;
+  c.seed = o.seed;
   c.effects |= effect_sleeping;
   if (sleep_speed) c.sleep.sleep_speed_m_s = *sleep_speed;
   return c;

@@ -5,6 +5,7 @@
 #pragma once
 
 #include <cstdint>
+#include <string>
 
 namespace sandpile::cli {
 
@@ -12,6 +13,9 @@ struct SleepingBenchOptions {
   std::int64_t grains = 300;  // heap size before the compared drops
   std::int64_t compare_drops = 3;
   std::uint64_t seed = 1;
+  // A scene file for the heap instead of the built-in one (thresholds, L/r, integrator …); its
+  // grain count and seed are replaced, and sleeping is added to its effects.
+  std::string scene_file;
   bool json = false;
 };
 

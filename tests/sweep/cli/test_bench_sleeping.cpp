@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <fstream>
 #include <string>
 
 namespace {
@@ -64,6 +65,21 @@ TEST(BenchSleeping, ContinuesOneHeapWithAndWithoutSleepingAndMeasuresBoth) {
     EXPECT_TRUE(std::isfinite(number(json, b + "_slope_fit_deg"))) << b;
     EXPECT_EQ(list_length(json, b + "_avalanche_sizes"), 2u) << b;
   }
+}
+
+// --scene takes the heap from a file: here one where nothing may sleep, so both branches
+// integrate every disk. Its grain count (500) gives way to --sleeping's 6 + 1.
+TEST(BenchSleeping, TakesTheHeapFromASceneFileWithItsThresholds) {
+  const std::string path = testing::TempDir() + "bench_sleeping_scene.toml";
+  std::ofstream(path) << "[scene]\nmodel = \"composite\"\n"
+                         "effects = [\"gravity\", \"contact\", \"springs\", \"platform\"]\n"
+                         "[drop]\ngrains = 500\n[sleep]\nspeed = 0\n";
+  const auto json = run_bench("--sleeping 6 --compare-drops 1 --json --scene " + path);
+  const double disks = number(json, "disks");
+  EXPECT_EQ(disks, 5 * 6);
+  EXPECT_GE(number(json, "sleeping_mean_awake_disks"), disks + 5);
+  EXPECT_EQ(number(json, "sleeping_mean_awake_disks"), number(json, "awake_mean_awake_disks"));
+  std::remove(path.c_str());
 }
 
 }  // namespace
