@@ -145,6 +145,10 @@ void register_bench_command(CLI::App& app) {
                   "and sleeping is added")
       ->check(CLI::ExistingFile)
       ->needs(sleeping);
+  cmd->add_flag("--paired", o->sleeping.paired,
+                "Continue --sleeping's heap with every grain awake, and run each of its drops "
+                "also with sleeping from the same state, so that the avalanche sizes pair up")
+      ->needs(sleeping);
   cmd->callback([o, sleeping] {
     if (sleeping->count() > 0) {
       o->sleeping.json = o->json;

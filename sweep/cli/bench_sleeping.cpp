@@ -25,6 +25,14 @@ struct DropsCost {
   double disk_steps = 0;   // Σ disks integrated per step
   std::int64_t steps = 0;
   std::vector<DropRecord> records;  // the compared drops only: the accuracy of sleeping at N
+  void add(const DropsCost& o) {
+    drops += o.drops;
+    wall_s += o.wall_s;
+    simulated_s += o.simulated_s;
+    disk_steps += o.disk_steps;
+    steps += o.steps;
+    records.insert(records.end(), o.records.begin(), o.records.end());
+  }
   double per_drop() const { return wall_s / static_cast<double>(drops); }
   double per_simulated_s() const { return wall_s / simulated_s; }
   double mean_awake() const { return disk_steps / static_cast<double>(steps); }
@@ -82,18 +90,27 @@ void run_sleeping_bench(const SleepingBenchOptions& o) {
 
   // The same state continued twice; a sleep speed of 0 wakes every grain on restore.
   auto asleep = make_runner(with_sleep);
-  asleep->restore(state);
-  const DropsCost sleeping = run_drops(*asleep, o.compare_drops, false, true);
   auto awake = make_runner(sleeping_heap(o, 0));
   awake->restore(state);
-  const DropsCost all_awake = run_drops(*awake, o.compare_drops, false, true);
+  DropsCost sleeping, all_awake;
+  if (o.paired) {
+    for (std::int64_t k = 0; k < o.compare_drops; ++k) {
+      asleep->restore(awake->checkpoint());
+      sleeping.add(run_drops(*asleep, 1, false, true));
+      all_awake.add(run_drops(*awake, 1, false, true));
+    }
+  } else {
+    asleep->restore(state);
+    sleeping = run_drops(*asleep, o.compare_drops, false, true);
+    all_awake = run_drops(*awake, o.compare_drops, false, true);
+  }
 
   const double per_s_ratio = all_awake.per_simulated_s() / sleeping.per_simulated_s();
   const double per_drop_ratio = all_awake.per_drop() / sleeping.per_drop();
   if (o.json) {
     fmt::print(
         "{{\"grains\": {}, \"disks\": {}, \"grow_wall_s\": {:.3f}, \"grow_simulated_s\": {:.4f}, "
-        "\"compare_drops\": {}, \"sleeping_wall_per_drop_s\": {:.4f}, "
+        "\"compare_drops\": {}, \"paired\": {}, \"sleeping_wall_per_drop_s\": {:.4f}, "
         "\"awake_wall_per_drop_s\": {:.4f}, \"sleeping_wall_per_simulated_s\": {:.4f}, "
         "\"awake_wall_per_simulated_s\": {:.4f}, \"sleeping_mean_awake_disks\": {:.1f}, "
         "\"awake_mean_awake_disks\": {:.1f}, "
@@ -101,19 +118,26 @@ void run_sleeping_bench(const SleepingBenchOptions& o) {
         "\"sleeping_slope_deg\": {:.3f}, \"awake_slope_deg\": {:.3f}, "
         "\"sleeping_slope_fit_deg\": {:.3f}, \"awake_slope_fit_deg\": {:.3f}, "
         "\"sleeping_avalanche_sizes\": [{}], \"awake_avalanche_sizes\": [{}]}}\n",
-        o.grains, disks, grow.wall_s, grow.simulated_s, o.compare_drops, sleeping.per_drop(),
-        all_awake.per_drop(), sleeping.per_simulated_s(), all_awake.per_simulated_s(),
-        sleeping.mean_awake(), all_awake.mean_awake(), per_s_ratio, per_drop_ratio,
-        sleeping.mean(&DropRecord::slope_deg), all_awake.mean(&DropRecord::slope_deg),
-        sleeping.mean(&DropRecord::slope_fit_deg), all_awake.mean(&DropRecord::slope_fit_deg),
-        sleeping.avalanche_sizes(), all_awake.avalanche_sizes());
+        o.grains, disks, grow.wall_s, grow.simulated_s, o.compare_drops, o.paired,
+        sleeping.per_drop(), all_awake.per_drop(), sleeping.per_simulated_s(),
+        all_awake.per_simulated_s(), sleeping.mean_awake(), all_awake.mean_awake(), per_s_ratio,
+        per_drop_ratio, sleeping.mean(&DropRecord::slope_deg),
+        all_awake.mean(&DropRecord::slope_deg), sleeping.mean(&DropRecord::slope_fit_deg),
+        all_awake.mean(&DropRecord::slope_fit_deg), sleeping.avalanche_sizes(),
+        all_awake.avalanche_sizes());
     return;
   }
   fmt::print(
       "composite heap, L/r = 4, seed {}: {} grains grown with sleeping in {:.1f} s "
       "({:.1f} s simulated, {:.0f} of {} disks awake on average)\n",
       o.seed, o.grains, grow.wall_s, grow.simulated_s, grow.mean_awake(), disks);
-  fmt::print("{} further drops from that state:\n", o.compare_drops);
+  if (o.paired)
+    fmt::print(
+        "{} further drops with every grain awake, each also run with sleeping from the "
+        "same state:\n",
+        o.compare_drops);
+  else
+    fmt::print("{} further drops from that state:\n", o.compare_drops);
   fmt::print("  {:<12} {:>12} {:>22} {:>18} {:>10} {:>10}  {}\n", "", "wall/drop s",
              "wall/simulated second", "disks integrated", "mean Φ", "mean Φ fit",
              "avalanche sizes N_A");

@@ -16,6 +16,11 @@ struct SleepingBenchOptions {
   // A scene file for the heap instead of the built-in one (thresholds, L/r, integrator …); its
   // grain count and seed are replaced, and sleeping is added to its effects.
   std::string scene_file;
+  // Each compared drop starts from the state of the branch with every grain awake: the awake
+  // branch goes on as usual, and before each of its drops the same drop is also run with
+  // sleeping from its state. Each avalanche size then has a partner from the same heap, and
+  // what sleeping changes within a drop is told apart from what it changed in the heap's history.
+  bool paired = false;
   bool json = false;
 };
 

@@ -82,4 +82,23 @@ TEST(BenchSleeping, TakesTheHeapFromASceneFileWithItsThresholds) {
   std::remove(path.c_str());
 }
 
+// --paired: the branch with every grain awake is the main line, drop for drop the same as
+// without --paired; the branch with sleeping restarts from its state before each drop.
+TEST(BenchSleeping, PairedDropsStartFromTheAwakeBranchWhichRunsAsBefore) {
+  const std::string args = "--sleeping 6 --compare-drops 2 --json";
+  const auto plain = run_bench(args);
+  const auto paired = run_bench(args + " --paired");
+  const auto field = [](const std::string& json, const std::string& key) {
+    const auto at = value_at(json, key);
+    return at == std::string::npos ? std::string()
+                                   : json.substr(at, json.find_first_of(",]", at) - at);
+  };
+  for (const auto* key : {"awake_slope_deg", "awake_slope_fit_deg", "awake_mean_awake_disks"})
+    EXPECT_EQ(field(paired, key), field(plain, key)) << key;
+  EXPECT_EQ(paired.substr(value_at(paired, "awake_avalanche_sizes")),
+            plain.substr(value_at(plain, "awake_avalanche_sizes")));
+  EXPECT_LT(number(paired, "sleeping_mean_awake_disks"), number(paired, "awake_mean_awake_disks"));
+  EXPECT_EQ(list_length(paired, "sleeping_avalanche_sizes"), 2u);
+}
+
 }  // namespace
