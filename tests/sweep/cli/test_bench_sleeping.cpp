@@ -68,15 +68,15 @@ TEST(BenchSleeping, ContinuesOneHeapWithAndWithoutSleepingAndMeasuresBoth) {
 }
 
 // --scene takes the heap from a file: here one where nothing may sleep, so both branches
-// integrate every disk. Its grain count (500) gives way to --sleeping's 6 + 1.
+// integrate every disk. Its grain count (500) gives way to --sleeping's 4 + 1.
 TEST(BenchSleeping, TakesTheHeapFromASceneFileWithItsThresholds) {
   const std::string path = testing::TempDir() + "bench_sleeping_scene.toml";
   std::ofstream(path) << "[scene]\nmodel = \"composite\"\n"
                          "effects = [\"gravity\", \"contact\", \"springs\", \"platform\"]\n"
                          "[drop]\ngrains = 500\n[sleep]\nspeed = 0\n";
-  const auto json = run_bench("--sleeping 6 --compare-drops 1 --json --scene " + path);
+  const auto json = run_bench("--sleeping 4 --compare-drops 1 --json --scene " + path);
   const double disks = number(json, "disks");
-  EXPECT_EQ(disks, 5 * 6);
+  EXPECT_EQ(disks, 5 * 4);
   EXPECT_GE(number(json, "sleeping_mean_awake_disks"), disks + 5);
   EXPECT_EQ(number(json, "sleeping_mean_awake_disks"), number(json, "awake_mean_awake_disks"));
   std::remove(path.c_str());
@@ -85,7 +85,7 @@ TEST(BenchSleeping, TakesTheHeapFromASceneFileWithItsThresholds) {
 // --paired: the branch with every grain awake is the main line, drop for drop the same as
 // without --paired; the branch with sleeping restarts from its state before each drop.
 TEST(BenchSleeping, PairedDropsStartFromTheAwakeBranchWhichRunsAsBefore) {
-  const std::string args = "--sleeping 6 --compare-drops 2 --json";
+  const std::string args = "--sleeping 4 --compare-drops 2 --json";
   const auto plain = run_bench(args);
   const auto paired = run_bench(args + " --paired");
   const auto field = [](const std::string& json, const std::string& key) {

@@ -8,6 +8,7 @@
 #include <map>
 
 #include "engine/measure/restitution.hpp"
+#include "memory_sink.hpp"
 #include "scheduler_test_support.hpp"
 #include "sweep/scheduler/probe_executor.hpp"
 #include "sweep/scheduler/run_executor.hpp"
@@ -44,14 +45,7 @@ r = 1.5e-3
                      steps);
 }
 
-class MemorySink final : public RunSink {
- public:
-  void save_checkpoint(std::int64_t, std::span<const std::byte>) override { ++checkpoints; }
-  void save_snapshot(const PileSnapshot& snapshot) override { snapshots[snapshot.drop] = snapshot; }
-  void drops_done(std::int64_t, std::int64_t) override {}
-  int checkpoints = 0;
-  std::map<std::int64_t, PileSnapshot> snapshots;
-};
+using test::MemorySink;
 
 double result(const RunOutcome& outcome, const std::string& name) {
   for (const auto& r : outcome.results)

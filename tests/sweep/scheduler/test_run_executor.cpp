@@ -5,6 +5,7 @@
 #include <cstring>
 #include <map>
 
+#include "memory_sink.hpp"
 #include "scheduler_test_support.hpp"
 #include "sweep/scheduler/run_executor.hpp"
 #include "sweep/study/study.hpp"
@@ -12,22 +13,7 @@
 namespace sandpile::scheduler {
 namespace {
 
-class MemorySink final : public RunSink {
- public:
-  void save_checkpoint(std::int64_t drop, std::span<const std::byte> blob) override {
-    checkpoint_drop = drop;
-    checkpoint.assign(blob.begin(), blob.end());
-    ++checkpoints;
-  }
-  void save_snapshot(const PileSnapshot& snapshot) override { snapshots[snapshot.drop] = snapshot; }
-  void drops_done(std::int64_t new_drops, std::int64_t resumed) override {
-    this->new_drops += new_drops;
-    this->resumed += resumed;
-  }
-  std::int64_t checkpoint_drop = 0, checkpoints = 0, new_drops = 0, resumed = 0;
-  std::vector<std::byte> checkpoint;
-  std::map<std::int64_t, PileSnapshot> snapshots;
-};
+using test::MemorySink;
 
 // Every column but the wall-clock one, bit for bit.
 void expect_same_drops(const std::vector<DropRecord>& a, const std::vector<DropRecord>& b) {
