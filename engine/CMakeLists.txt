@@ -26,6 +26,10 @@ add_library(sandpile_engine STATIC
   measure/energy_drift.cpp
   measure/state_interpolation.cpp
 )
+# The three heaviest sources (the kernels of every effect set, and Eigen's eigensolver) stay
+# out of unity batches, so that they compile side by side rather than one after another.
+set_source_files_properties(scene/catalogue_awake.cpp scene/catalogue_sleeping.cpp
+                            integrate/time_step.cpp PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
 target_include_directories(sandpile_engine PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(sandpile_engine PUBLIC Eigen3::Eigen GSL::gsl fmt::fmt tomlplusplus::tomlplusplus
                       PRIVATE sandpile_warnings)
