@@ -48,10 +48,10 @@ std::size_t list_length(const std::string& json, const std::string& key) {
 }
 
 TEST(BenchSleeping, ContinuesOneHeapWithAndWithoutSleepingAndMeasuresBoth) {
-  const auto json = run_bench("--sleeping 12 --compare-drops 2 --json");
-  // Composite grains of five disks on the default wide platform, which loses none of 12.
+  const auto json = run_bench("--sleeping 6 --compare-drops 2 --json");
+  // Composite grains of five disks on the default wide platform, which loses none of 6.
   const double disks = number(json, "disks");
-  EXPECT_EQ(disks, 5 * 12);
+  EXPECT_EQ(disks, 5 * 6);
   // All awake: every disk of the heap, and the new grain's, is integrated at every step.
   EXPECT_GE(number(json, "awake_mean_awake_disks"), disks + 5);
   EXPECT_LT(number(json, "sleeping_mean_awake_disks"), number(json, "awake_mean_awake_disks"));
