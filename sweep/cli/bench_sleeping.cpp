@@ -128,9 +128,10 @@ void run_sleeping_bench(const SleepingBenchOptions& o) {
     return;
   }
   fmt::print(
-      "composite heap, L/r = 4, seed {}: {} grains grown with sleeping in {:.1f} s "
+      "{}, seed {}: {} grains grown with sleeping in {:.1f} s "
       "({:.1f} s simulated, {:.0f} of {} disks awake on average)\n",
-      o.seed, o.grains, grow.wall_s, grow.simulated_s, grow.mean_awake(), disks);
+      o.scene_file.empty() ? std::string("composite heap, L/r = 4") : o.scene_file, o.seed,
+      o.grains, grow.wall_s, grow.simulated_s, grow.mean_awake(), disks);
   if (o.paired)
     fmt::print(
         "{} further drops with every grain awake, each also run with sleeping from the "
