@@ -101,4 +101,25 @@ TEST(BenchSleeping, PairedDropsStartFromTheAwakeBranchWhichRunsAsBefore) {
   EXPECT_EQ(list_length(paired, "sleeping_avalanche_sizes"), 2u);
 }
 
+// With a sleep time longer than any drop nothing falls asleep, so a drop run with sleeping from
+// the awake branch's state must repeat that branch's drop bit for bit. A sleeping branch that
+// started elsewhere (its own heap, or the grown heap each time) would not.
+TEST(BenchSleeping, PairedDropsWhereNothingFallsAsleepRepeatTheAwakeDrops) {
+  const std::string path = testing::TempDir() + "bench_sleeping_paired.toml";
+  std::ofstream(path) << "[scene]\nmodel = \"composite\"\n"
+                         "effects = [\"gravity\", \"contact\", \"springs\", \"platform\"]\n"
+                         "[drop]\ngrains = 1\n[sleep]\ntime = 100\n";
+  const auto json = run_bench("--sleeping 4 --compare-drops 2 --json --paired --scene " + path);
+  for (const auto* key : {"slope_deg", "slope_fit_deg", "mean_awake_disks"})
+    EXPECT_EQ(number(json, std::string("sleeping_") + key),
+              number(json, std::string("awake_") + key))
+        << key;
+  const auto sizes = [&](const std::string& branch) {
+    const auto at = value_at(json, branch + "_avalanche_sizes");
+    return at == std::string::npos ? std::string() : json.substr(at, json.find(']', at) - at);
+  };
+  EXPECT_EQ(sizes("sleeping"), sizes("awake"));
+  std::remove(path.c_str());
+}
+
 }  // namespace
