@@ -37,6 +37,14 @@ double number(const std::string& json, const std::string& key) {
   return at == std::string::npos ? NAN : std::strtod(json.c_str() + at, nullptr);
 }
 
+// The value's text as printed: a number, or a whole list with its brackets.
+std::string value_text(const std::string& json, const std::string& key) {
+  const auto at = value_at(json, key);
+  if (at == std::string::npos) return {};
+  const auto end = json[at] == '[' ? json.find(']', at) + 1 : json.find_first_of(",}", at);
+  return json.substr(at, end - at);
+}
+
 std::size_t list_length(const std::string& json, const std::string& key) {
   const auto at = value_at(json, key);
   if (at == std::string::npos || json[at] != '[') return 0;
@@ -88,15 +96,10 @@ TEST(BenchSleeping, PairedDropsStartFromTheAwakeBranchWhichRunsAsBefore) {
   const std::string args = "--sleeping 4 --compare-drops 2 --json";
   const auto plain = run_bench(args);
   const auto paired = run_bench(args + " --paired");
-  const auto field = [](const std::string& json, const std::string& key) {
-    const auto at = value_at(json, key);
-    return at == std::string::npos ? std::string()
-                                   : json.substr(at, json.find_first_of(",]", at) - at);
-  };
   for (const auto* key : {"awake_slope_deg", "awake_slope_fit_deg", "awake_mean_awake_disks"})
-    EXPECT_EQ(field(paired, key), field(plain, key)) << key;
-  EXPECT_EQ(paired.substr(value_at(paired, "awake_avalanche_sizes")),
-            plain.substr(value_at(plain, "awake_avalanche_sizes")));
+    EXPECT_EQ(value_text(paired, key), value_text(plain, key)) << key;
+  EXPECT_EQ(value_text(paired, "awake_avalanche_sizes"),
+            value_text(plain, "awake_avalanche_sizes"));
   EXPECT_LT(number(paired, "sleeping_mean_awake_disks"), number(paired, "awake_mean_awake_disks"));
   EXPECT_EQ(list_length(paired, "sleeping_avalanche_sizes"), 2u);
 }
@@ -114,11 +117,8 @@ TEST(BenchSleeping, PairedDropsWhereNothingFallsAsleepRepeatTheAwakeDrops) {
     EXPECT_EQ(number(json, std::string("sleeping_") + key),
               number(json, std::string("awake_") + key))
         << key;
-  const auto sizes = [&](const std::string& branch) {
-    const auto at = value_at(json, branch + "_avalanche_sizes");
-    return at == std::string::npos ? std::string() : json.substr(at, json.find(']', at) - at);
-  };
-  EXPECT_EQ(sizes("sleeping"), sizes("awake"));
+  EXPECT_EQ(value_text(json, "sleeping_avalanche_sizes"),
+            value_text(json, "awake_avalanche_sizes"));
   std::remove(path.c_str());
 }
 
