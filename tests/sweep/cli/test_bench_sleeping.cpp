@@ -55,6 +55,15 @@ std::size_t list_length(const std::string& json, const std::string& key) {
                                              json.begin() + static_cast<std::ptrdiff_t>(end), ','));
 }
 
+// A composite-heap scene file in the test's temporary directory, ending with `tail`.
+std::string write_scene(const std::string& name, const std::string& tail) {
+  const std::string path = testing::TempDir() + name;
+  std::ofstream(path) << "[scene]\nmodel = \"composite\"\n"
+                         "effects = [\"gravity\", \"contact\", \"springs\", \"platform\"]\n"
+                      << tail;
+  return path;
+}
+
 TEST(BenchSleeping, ContinuesOneHeapWithAndWithoutSleepingAndMeasuresBoth) {
   const auto json = run_bench("--sleeping 6 --compare-drops 2 --json");
   // Composite grains of five disks on the default wide platform, which loses none of 6.
@@ -78,10 +87,8 @@ TEST(BenchSleeping, ContinuesOneHeapWithAndWithoutSleepingAndMeasuresBoth) {
 // --scene takes the heap from a file: here one where nothing may sleep, so both branches
 // integrate every disk. Its grain count (500) gives way to --sleeping's 4 + 1.
 TEST(BenchSleeping, TakesTheHeapFromASceneFileWithItsThresholds) {
-  const std::string path = testing::TempDir() + "bench_sleeping_scene.toml";
-  std::ofstream(path) << "[scene]\nmodel = \"composite\"\n"
-                         "effects = [\"gravity\", \"contact\", \"springs\", \"platform\"]\n"
-                         "[drop]\ngrains = 500\n[sleep]\nspeed = 0\n";
+  const std::string path =
+      write_scene("bench_sleeping_scene.toml", "[drop]\ngrains = 500\n[sleep]\nspeed = 0\n");
   const auto json = run_bench("--sleeping 4 --compare-drops 1 --json --scene " + path);
   const double disks = number(json, "disks");
   EXPECT_EQ(disks, 5 * 4);
@@ -108,10 +115,8 @@ TEST(BenchSleeping, PairedDropsStartFromTheAwakeBranchWhichRunsAsBefore) {
 // the awake branch's state must repeat that branch's drop bit for bit. A sleeping branch that
 // started elsewhere (its own heap, or the grown heap each time) would not.
 TEST(BenchSleeping, PairedDropsWhereNothingFallsAsleepRepeatTheAwakeDrops) {
-  const std::string path = testing::TempDir() + "bench_sleeping_paired.toml";
-  std::ofstream(path) << "[scene]\nmodel = \"composite\"\n"
-                         "effects = [\"gravity\", \"contact\", \"springs\", \"platform\"]\n"
-                         "[drop]\ngrains = 1\n[sleep]\ntime = 100\n";
+  const std::string path =
+      write_scene("bench_sleeping_paired.toml", "[drop]\ngrains = 1\n[sleep]\ntime = 100\n");
   const auto json = run_bench("--sleeping 4 --compare-drops 2 --json --paired --scene " + path);
   for (const auto* key : {"slope_deg", "slope_fit_deg", "mean_awake_disks"})
     EXPECT_EQ(number(json, std::string("sleeping_") + key),
