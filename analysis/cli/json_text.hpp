@@ -1,5 +1,5 @@
 // Just enough JSON writing for the analysis reports: numbers (NaN and infinities become null,
-// which JSON cannot otherwise express) and escaped strings.
+// which JSON cannot otherwise express) and the store's escaped strings.
 #pragma once
 
 #include <cmath>
@@ -8,6 +8,8 @@
 #include <string_view>
 
 #include <fmt/format.h>
+
+#include "sweep/store/json_string.hpp"
 
 namespace sandpile::analysis::cli {
 
@@ -18,33 +20,6 @@ inline std::string json_number(std::int64_t v) {
   return fmt::format("{}", v);
 }
 
-inline std::string json_string(std::string_view s) {
-  std::string out = "\"";
-  for (char c : s) {
-    switch (c) {
-      case '"':
-        out += "\\\"";
-        break;
-      case '\\':
-        out += "\\\\";
-        break;
-      case '\n':
-        out += "\\n";
-        break;
-      case '\t':
-        out += "\\t";
-        break;
-      case '\r':
-        out += "\\r";
-        break;
-      default:
-        if (static_cast<unsigned char>(c) < 0x20)
-          out += fmt::format("\\u{:04x}", static_cast<unsigned>(c));
-        else
-          out += c;
-    }
-  }
-  return out + "\"";
-}
+using store::json_string;
 
 }  // namespace sandpile::analysis::cli

@@ -10,6 +10,7 @@
 #include <ostream>
 #include <utility>
 
+#include "sweep/store/json_string.hpp"
 #include "sweep/store/sqlite_db.hpp"
 #include "sweep/store/statement.hpp"
 
@@ -78,36 +79,6 @@ std::string csv_field(const Value& value) {
     }
   };
   return std::visit(Visitor{}, value);
-}
-
-std::string json_string(std::string_view text) {
-  std::string out = "\"";
-  for (const char c : text) {
-    switch (c) {
-      case '"':
-        out += "\\\"";
-        break;
-      case '\\':
-        out += "\\\\";
-        break;
-      case '\n':
-        out += "\\n";
-        break;
-      case '\r':
-        out += "\\r";
-        break;
-      case '\t':
-        out += "\\t";
-        break;
-      default:
-        if (static_cast<unsigned char>(c) < 0x20) {
-          out += fmt::format("\\u{:04x}", static_cast<unsigned>(c));
-        } else {
-          out += c;
-        }
-    }
-  }
-  return out + "\"";
 }
 
 std::string json_value(const Value& value) {

@@ -76,35 +76,6 @@ std::string json_integer(std::int64_t i) {
   return fmt::format("{}", i);
 }
 
-std::string json_string(std::string_view s) {
-  std::string out = "\"";
-  for (const char c : s) {
-    switch (c) {
-      case '"':
-        out += "\\\"";
-        break;
-      case '\\':
-        out += "\\\\";
-        break;
-      case '\n':
-        out += "\\n";
-        break;
-      case '\r':
-        out += "\\r";
-        break;
-      case '\t':
-        out += "\\t";
-        break;
-      default:
-        if (static_cast<unsigned char>(c) < 0x20)
-          out += fmt::format("\\u{:04x}", static_cast<unsigned>(c));
-        else
-          out += c;  // UTF-8 passes through: JSON text is UTF-8
-    }
-  }
-  return out + '"';
-}
-
 std::string canonical_json(const toml::node& node) {
   std::string out;
   append(out, node);

@@ -8,6 +8,8 @@
 #include <string>
 #include <string_view>
 
+#include "sweep/store/json_string.hpp"
+
 namespace sandpile::sweep {
 
 // JSON with the keys of every table sorted (byte order) and no whitespace. Numbers: floats
@@ -17,7 +19,7 @@ std::string canonical_json(const toml::node& node);
 
 std::string json_number(double x);  // shortest round trip; -0 as 0; throws for NaN and ±inf
 std::string json_integer(std::int64_t i);
-std::string json_string(std::string_view s);
+using store::json_string;
 
 // A value as a person reads it in a label: strings bare, everything else as canonical JSON.
 std::string display_value(const toml::node& node);
