@@ -36,8 +36,10 @@ TEST(Claims, TwoConnectionsNeverClaimTheSameRun) {
         while (auto claim = stores[w]->claim_next("shape", owner, seconds(600))) {
           claimed[w].push_back(claim->run_id);
           // The simulation happens outside any transaction; without it one worker could keep
-          // the write lock to itself (SQLite's busy wait is not fair).
-          std::this_thread::sleep_for(std::chrono::microseconds(200));
+          // the write lock to itself (SQLite's busy wait is not fair). 2 ms, not less: a claim
+          // under the sanitizer takes milliseconds, and with 0.2 ms, in one run, the other
+          // worker, backing off in its busy handler, never found the lock free in 300 claims.
+          std::this_thread::sleep_for(std::chrono::milliseconds(2));
           // Finish every other run, so claims interleave with writes of the other worker.
           if (claimed[w].size() % 2 == 0) {
             const auto drops = testing::sample_drops(2);
