@@ -151,6 +151,12 @@ bool SleepState::apply_wakes(const World& w) {
   return !woken_disks_.empty();
 }
 
+bool SleepState::wake_all(const World& w) {
+  for (std::size_t g = 0; g < grain_asleep_.size(); ++g)
+    if (grain_asleep_[g]) wake_.push_back(static_cast<std::int32_t>(g));
+  return apply_wakes(w);
+}
+
 bool SleepState::wake_unbalanced(const World& w, double stiffness, bool wall_floor,
                                  VerletList& all_pairs) {
   const double b = params_.balance_fraction;

@@ -51,6 +51,14 @@ struct SleepParams {
   // load without passing it on, and one frozen while it vibrates on its stiff contacts keeps
   // forces of up to many weights, so that the heap stores a slope it cannot hold.
   double balance_fraction = 0;
+  // Every this many drops, when the drop is about to be called settled, every sleeping grain
+  // wakes; 0 = off. A sleeper is rigid and never takes up a load that grows below the wake
+  // speeds (the weight of the grains piled on it since), so a large heap stores a slope that
+  // free grains do not hold. Awake, the heap passes such loads on within a millisecond; grains
+  // out of balance by more than a few hundredths of their weight then move, and the rest fall
+  // asleep again after the sleep time. A refresh costs the whole heap for about the settle
+  // window (studies/sleeping/README.md).
+  std::int64_t wake_all_every = 0;
 };
 
 struct Sleeping {
@@ -100,6 +108,8 @@ class SleepState {
   // its time cap.
   bool wake_unbalanced(const World& w, double stiffness, bool wall_floor, VerletList& all_pairs);
   void release_holds() { std::fill(held_.begin(), held_.end(), 0); }
+  // Wakes every sleeping grain (wake_all_every); returns true if any woke.
+  bool wake_all(const World& w);
 
   // Checkpoint state.
   const std::vector<std::uint8_t>& grain_asleep_view() const { return grain_asleep_; }

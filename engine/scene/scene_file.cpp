@@ -120,6 +120,7 @@ void read_sleep(TableReader& t, SleepParams& p) {
   set_if(t.number("support", 0, 1, false, true), p.support_fraction);
   // Below 1 too: a sleeper left with no contact at all is out of balance by its weight.
   set_if(t.number("balance", 0, 1, false, true), p.balance_fraction);
+  set_if(t.integer("wake_all_every", 0, 100'000'000), p.wake_all_every);
 }
 
 BodySpec read_body(TableReader& t) {

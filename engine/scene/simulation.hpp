@@ -83,6 +83,11 @@ class Simulation final : public Runner {
     const double t0 = world_.time_s;
     double quiet_since = -1;
     const auto steps0 = steps_;
+    bool refresh_due = false;
+    if constexpr (sleeping) {
+      const auto every = sleep_.params().wake_all_every;
+      refresh_due = every > 0 && drops_ % every == 0;
+    }
     while (world_.time_s - t0 < dp.max_time_s) {
       for (std::int64_t k = 0; k < check_steps; ++k) {
         step();
@@ -94,6 +99,15 @@ class Simulation final : public Runner {
         if (quiet_since < 0) quiet_since = world_.time_s;
         if (world_.time_s - quiet_since >= dp.settle_window_s) {
           if constexpr (sleeping) {
+            // The refresh comes first: the grains it sets moving must settle within this drop.
+            if (refresh_due) {
+              refresh_due = false;
+              if (sleep_.wake_all(world_)) {
+                neighbors_.invalidate();
+                quiet_since = -1;
+                continue;
+              }
+            }
             if (sleep_.wake_unbalanced(world_, config_.material.normal_stiffness,
                                        S::template has<Walls>, balance_pairs_)) {
               neighbors_.invalidate();

@@ -71,6 +71,14 @@ TEST(SceneFile, WrongTypeAndOutOfRangeValuesAreRefused) {
   // A support fraction of 1 could never be met by a resting grain with nothing on it.
   EXPECT_NE(error_of(std::string(good_pile) + "[sleep]\nsupport = 1\n").find("sleep.support"),
             std::string::npos);
+  EXPECT_NE(error_of(std::string(good_pile) + "[sleep]\nwake_all_every = -1\n")
+                .find("sleep.wake_all_every"),
+            std::string::npos);
+  EXPECT_NE(error_of(std::string(good_pile) + "[sleep]\nwake_all_every = 1.5\n").find("an integer"),
+            std::string::npos);
+  EXPECT_EQ(parse_scene_text(std::string(good_pile) + "[sleep]\nwake_all_every = 3\n", "g.toml")
+                .sleep.wake_all_every,
+            3);
 }
 
 TEST(SceneFile, ImpossibleCombinationsAreRefused) {

@@ -104,6 +104,19 @@ TEST(Sleeping, RestoringWithASleepSpeedOfZeroWakesEveryGrain) {
   EXPECT_DOUBLE_EQ(ev.disk_steps, static_cast<double>(ev.steps) * awake->world().disks.size());
 }
 
+// Puts every grain of `w` to sleep and runs the settle check with `params`; returns who woke.
+std::vector<bool> woken_by_check(const World& w, const SleepParams& params) {
+  SleepState state(params, 9.81);
+  state.grow(w);
+  std::fill(state.grain_asleep().begin(), state.grain_asleep().end(), 1);
+  state.rebuild_lists(w);
+  VerletList scratch(0.0);
+  state.wake_unbalanced(w, Material{}.normal_stiffness, false, scratch);
+  std::vector<bool> out;
+  for (const auto a : state.grain_asleep()) out.push_back(a == 0);
+  return out;
+}
+
 // A settled pile whose grains all sleep, every sleeper in balance; the checks below move one
 // grain by hand, as the awake grains of a drop would, and look at whom the balance check wakes.
 class BalanceCheck : public ::testing::Test {
@@ -142,16 +155,8 @@ class BalanceCheck : public ::testing::Test {
   }
   // Puts every grain to sleep and runs the check; returns who woke.
   std::vector<bool> woken() { return woken_with(balanced); }
-  std::vector<bool> woken_with(const SleepParams& params) {
-    SleepState state(params, 9.81);
-    state.grow(w);
-    std::fill(state.grain_asleep().begin(), state.grain_asleep().end(), 1);
-    state.rebuild_lists(w);
-    VerletList scratch(0.0);
-    state.wake_unbalanced(w, Material{}.normal_stiffness, false, scratch);
-    std::vector<bool> out;
-    for (const auto a : state.grain_asleep()) out.push_back(a == 0);
-    return out;
+  std::vector<bool> woken_with(const SleepParams& params) const {
+    return woken_by_check(w, params);
   }
   // The moved grain `top` woke, and no grain outside `around` did.
   void expect_woken_around(const std::vector<bool>& around, const std::vector<bool>& awake) const {
@@ -284,6 +289,79 @@ TEST(BalanceCheckTorque, AGrainTippedOnItsCornersWakesAndOneEvenlyBorneDoesNot) 
   EXPECT_FALSE(wakes_on_uneven_corners(0));
   EXPECT_FALSE(wakes_on_uneven_corners(0.3));  // torque 0.15 weight × L
   EXPECT_TRUE(wakes_on_uneven_corners(0.6));   // torque 0.3 weight × L
+}
+
+// Wake speeds no impact reaches: each new grain comes to rest on a rigid heap whose sleepers
+// never take up its weight. `wake_all_every` wakes the whole heap at the end of every drop.
+SceneConfig rigid_pile(std::int64_t wake_all_every) {
+  auto c = pile(effect_sleeping);
+  c.sleep.wake_speed_m_s = c.sleep.leave_speed_m_s = c.sleep.slide_speed_m_s = 10;
+  c.sleep.wake_all_every = wake_all_every;
+  return c;
+}
+
+std::int64_t count_true(const std::vector<bool>& v) {
+  return std::count(v.begin(), v.end(), true);
+}
+
+// Woken, the heap passes on the loads its sleepers held: after the refreshed drops its grains
+// are as near balance as those of a pile that never slept, where the rigid heap's are not.
+TEST(WakeAll, ARefreshLetsTheHeapTakeUpTheLoadsItsSleepersHeld) {
+  auto rigid = make_runner(rigid_pile(0));
+  auto refreshed = make_runner(rigid_pile(1));
+  SleepParams check;
+  check.balance_fraction = 0.2;
+  for (int k = 0; k < 12; ++k) {
+    rigid->drop_one();
+    const auto ev = refreshed->drop_one();
+    ASSERT_TRUE(ev.settled);
+    // The whole heap, integrated at least until it can fall asleep again.
+    const auto& c = refreshed->config();
+    EXPECT_GE(ev.disk_steps,
+              0.9 * c.sleep.sleep_time_s / refreshed->dt() * refreshed->world().disks.size());
+  }
+  auto never_asleep = make_runner(pile(0));
+  for (int k = 0; k < 12; ++k) never_asleep->drop_one();
+  // A settled drop leaves a few grains still creeping below v_rest, sleeping or not (4 of 12
+  // without sleeping, 2 refreshed, 9 rigid).
+  const auto unbalanced_free = count_true(woken_by_check(never_asleep->world(), check));
+  EXPECT_GE(count_true(woken_by_check(rigid->world(), check)), unbalanced_free + 3);
+  EXPECT_LE(count_true(woken_by_check(refreshed->world(), check)), unbalanced_free + 1);
+}
+
+// Every third drop only: the first two are those of a scene without the refresh, bit for bit,
+// and the third costs the whole heap on top of what it would have cost.
+TEST(WakeAll, OnlyEveryNthDropWakesTheHeap) {
+  auto plain = make_runner(rigid_pile(0));
+  auto third = make_runner(rigid_pile(3));
+  for (int k = 1; k <= 2; ++k) {
+    const auto a = plain->drop_one();
+    const auto b = third->drop_one();
+    EXPECT_EQ(a.disk_steps, b.disk_steps) << "drop " << k;
+  }
+  EXPECT_EQ(plain->world().disks.position, third->world().disks.position);
+  const auto a = plain->drop_one();
+  const auto b = third->drop_one();
+  const auto& c = third->config();
+  EXPECT_GT(b.disk_steps - a.disk_steps,
+            0.9 * c.sleep.sleep_time_s / third->dt() * (third->world().disks.size() - 5));
+}
+
+TEST(WakeAll, WakesEverySleeperAndListsItsDisks) {
+  auto run = make_runner(pile(effect_sleeping));
+  for (int k = 0; k < 4; ++k) run->drop_one();
+  const World w = run->world();
+  SleepState state(SleepParams{}, 9.81);
+  state.grow(w);
+  std::fill(state.grain_asleep().begin(), state.grain_asleep().end(), 1);
+  state.grain_asleep()[0] = 0;
+  state.rebuild_lists(w);
+  ASSERT_TRUE(state.wake_all(w));
+  EXPECT_EQ(state.sleeping_grains(), 0);
+  EXPECT_EQ(static_cast<std::int32_t>(state.awake_disks().size()), w.disks.size());
+  EXPECT_EQ(static_cast<std::int32_t>(state.woken_disks().size()),
+            w.disks.size() - w.grains[0].disk_count);
+  EXPECT_FALSE(state.wake_all(w));
 }
 
 // The wake rule on one contact: grain 1 sleeps, a disk of grain 0 touches one of its disks.
