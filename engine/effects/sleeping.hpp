@@ -54,10 +54,10 @@ struct SleepParams {
   // Every this many drops, when the drop is about to be called settled, every sleeping grain
   // wakes; 0 = off. A sleeper is rigid and never takes up a load that grows below the wake
   // speeds (the weight of the grains piled on it since), so a large heap stores a slope that
-  // free grains do not hold. Awake, the heap passes such loads on within a millisecond; grains
-  // out of balance by more than a few hundredths of their weight then move, and the rest fall
-  // asleep again after the sleep time. A refresh costs the whole heap for about the settle
-  // window (studies/sleeping/README.md).
+  // free grains do not hold. Awake, the heap passes such loads on within a millisecond. A
+  // grain out of balance by more than about 5 % of its weight then moves on (0.05 g × the
+  // sleep time of 4 ms is the sleep speed), and the rest fall asleep again. A refresh costs
+  // the whole heap for about the settle window (studies/sleeping/README.md).
   std::int64_t wake_all_every = 0;
 };
 
