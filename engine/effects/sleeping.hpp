@@ -3,7 +3,8 @@
 // A grain falls asleep after its disks have all been slower than a threshold for a while; it
 // wakes when an awake disk runs into it, leaves it or slides along it fast enough (or, if
 // asked, presses on it hard), and the waking spreads as far as the disturbance goes, since
-// each woken grain can wake its own neighbours.
+// each woken grain can wake its own neighbours. A drop may also end with the whole heap woken
+// (wake_all_every), for the loads that grew on sleepers too slowly to wake any.
 #pragma once
 
 #include <cstdint>
