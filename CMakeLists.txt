@@ -43,7 +43,7 @@ endif()
 #    a sleeping disk is a fixed body (m_eff = the awake disk's mass) to an awake one.
 # 4: an awake disk sliding along a sleeping one faster than 5 cm/s wakes it.
 # 5: sleeping defaults: wake, leave and slide speeds 1 cm/s (the avalanche tail at N = 300).
-set(SANDPILE_MODEL_VERSION 5)
+set(SANDPILE_MODEL_VERSION 6)
 execute_process(COMMAND git describe --always --dirty WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
                 OUTPUT_VARIABLE SANDPILE_GIT_DESCRIBE OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
 if(NOT SANDPILE_GIT_DESCRIBE)

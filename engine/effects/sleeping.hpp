@@ -22,18 +22,16 @@ struct SleepParams {
   double sleep_speed_m_s = 2e-3;  // a grain whose disks are all slower than this …
   double sleep_time_s = 4e-3;     // … for this long falls asleep
   // An awake disk closing on a sleeping one faster than this wakes it (an impact) …
-  double wake_speed_m_s = 1e-2;
+  double wake_speed_m_s = 5e-2;
   // … and so does one leaving it faster than this (its support moving away). Both are above
   // the few mm/s at which an impact's elastic waves rattle a heap (at 5 mm/s they woke most
-  // of a 100-grain heap at every drop), but low enough that this rattle still wakes the grains
-  // near the impact. Those are the grains that give way in an avalanche: at 2 and 5 cm/s a
-  // heap of 300 grains stores a slope that free grains do not hold and loses its largest
-  // avalanches, and so it does when the wake test sees a low-passed speed without the rattle
-  // (studies/sleeping/README.md).
-  double leave_speed_m_s = 1e-2;
-  // … and so does one sliding along it faster than this. A sleeper is rigid: without this, a
-  // grain running down the flank glides over a frozen surface that neither yields nor is
-  // dislodged, and the avalanches it would trigger are lost (studies/sleeping/README.md).
+  // of a 100-grain heap at every drop). At 1 cm/s for these two as well the tail of large
+  // avalanches at N = 300 is as well kept, at about twice the cost (studies/sleeping/README.md).
+  double leave_speed_m_s = 5e-2;
+  // … and so does one sliding along it faster than this. A sleeper is rigid: a grain running
+  // down the flank glides over a frozen surface that neither yields nor is dislodged, and the
+  // avalanches it would trigger are lost. At 5 cm/s a heap of 300 grains loses its largest
+  // avalanches; at 1 cm/s it keeps them (studies/sleeping/README.md).
   double slide_speed_m_s = 1e-2;
   // A normal force above this × the sleeping grain's weight wakes it too; 0 = off. Off by
   // default: a resting grain deep in a heap carries many weights, so any factor would wake
@@ -58,8 +56,9 @@ struct SleepParams {
   // free grains do not hold. Awake, the heap passes such loads on within a millisecond. A
   // grain out of balance by more than about 5 % of its weight then moves on (0.05 g × the
   // sleep time of 4 ms is the sleep speed), and the rest fall asleep again. A refresh costs
-  // the whole heap for about the settle window (studies/sleeping/README.md).
-  std::int64_t wake_all_every = 0;
+  // the whole heap for about the settle window. Without it, a 1100-grain heap stores a slope
+  // 5° steeper than its grains hold free (studies/sleeping/README.md).
+  std::int64_t wake_all_every = 1;
 };
 
 struct Sleeping {

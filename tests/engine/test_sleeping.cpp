@@ -38,10 +38,13 @@ TEST(Sleeping, ASettledPileFallsAsleepAndDropsCostOnlyTheAwakeDisks) {
     EXPECT_DOUBLE_EQ(a.disk_steps, static_cast<double>(a.steps) * awake->world().disks.size());
   }
   EXPECT_LT(cost_sleepy, 0.8 * cost_awake);
-  // A settled drop (every disk below v_rest) still has grains above the sleep speed; given a
-  // little more time the whole pile sleeps, and the pile without sleeping never freezes.
-  awake->advance(20000);
-  sleepy->advance(20000);
+  // A settled drop (every disk below v_rest) still has grains above the sleep speed, and a
+  // refresh may have set a few creeping; within 0.1 s more the whole pile sleeps, and the pile
+  // without sleeping never freezes.
+  const auto chunk = std::llround(0.01 / sleepy->dt());
+  for (int k = 0; k < 10 && frozen_disks(sleepy->world()) < sleepy->world().disks.size(); ++k)
+    sleepy->advance(chunk);
+  awake->advance(10 * chunk);
   EXPECT_EQ(frozen_disks(awake->world()), 0);
   EXPECT_EQ(frozen_disks(sleepy->world()), sleepy->world().disks.size());
 }
@@ -167,14 +170,15 @@ class BalanceCheck : public ::testing::Test {
       }
     }
   }
-  // Wake speeds of 5 cm/s: with them every sleeper of this pile ends in balance. advance()
-  // runs no settle check, so nothing promises that at other settings: a grain may fall asleep
-  // in balance and be left out of it by neighbours that move on without waking it (at 1 cm/s
+  // Wake speeds of 5 cm/s, no refresh: with them every sleeper of this pile ends in balance.
+  // advance() runs no settle check, so nothing promises that at other settings: a grain may fall
+  // asleep in balance and be left out of it by neighbours that move on without waking it (at 1 cm/s
   // one grain of this pile ends out of balance).
   static SleepParams with_balance() {
     SleepParams p;
     p.balance_fraction = 0.2;
     p.wake_speed_m_s = p.leave_speed_m_s = p.slide_speed_m_s = 5e-2;
+    p.wake_all_every = 0;
     return p;
   }
   const SleepParams balanced = with_balance();
