@@ -25,8 +25,8 @@ struct SleepParams {
   double wake_speed_m_s = 5e-2;
   // … and so does one leaving it faster than this (its support moving away). Both are above
   // the few mm/s at which an impact's elastic waves rattle a heap (at 5 mm/s they woke most
-  // of a 100-grain heap at every drop). At 1 cm/s for these two as well the tail of large
-  // avalanches at N = 300 is as well kept, at about twice the cost (studies/sleeping/README.md).
+  // of a 100-grain heap at every drop). With these two at 1 cm/s as well, a heap of 300 grains
+  // keeps its large avalanches about as well, at about twice the cost (studies/sleeping/README.md).
   double leave_speed_m_s = 5e-2;
   // … and so does one sliding along it faster than this. A sleeper is rigid: a grain running
   // down the flank glides over a frozen surface that neither yields nor is dislodged, and the

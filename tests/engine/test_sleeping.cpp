@@ -170,10 +170,10 @@ class BalanceCheck : public ::testing::Test {
       }
     }
   }
-  // Wake speeds of 5 cm/s, no refresh: with them every sleeper of this pile ends in balance.
-  // advance() runs no settle check, so nothing promises that at other settings: a grain may fall
-  // asleep in balance and be left out of it by neighbours that move on without waking it (at 1 cm/s
-  // one grain of this pile ends out of balance).
+  // Wake speeds of 5 cm/s and no refresh: with them every sleeper of this pile ends in
+  // balance. advance() runs no settle check, so nothing promises that at other settings: a
+  // grain may fall asleep in balance and be left out of it by neighbours that move on without
+  // waking it (at 1 cm/s one grain of this pile ends out of balance).
   static SleepParams with_balance() {
     SleepParams p;
     p.balance_fraction = 0.2;
