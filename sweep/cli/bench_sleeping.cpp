@@ -110,7 +110,8 @@ void run_sleeping_bench(const SleepingBenchOptions& o) {
   if (o.json) {
     fmt::print(
         "{{\"grains\": {}, \"disks\": {}, \"grow_wall_s\": {:.3f}, \"grow_simulated_s\": {:.4f}, "
-        "\"compare_drops\": {}, \"paired\": {}, \"sleeping_wall_per_drop_s\": {:.4f}, "
+        "\"grow_mean_awake_disks\": {:.1f}, \"compare_drops\": {}, \"paired\": {}, "
+        "\"sleeping_wall_per_drop_s\": {:.4f}, "
         "\"awake_wall_per_drop_s\": {:.4f}, \"sleeping_wall_per_simulated_s\": {:.4f}, "
         "\"awake_wall_per_simulated_s\": {:.4f}, \"sleeping_mean_awake_disks\": {:.1f}, "
         "\"awake_mean_awake_disks\": {:.1f}, "
@@ -118,8 +119,8 @@ void run_sleeping_bench(const SleepingBenchOptions& o) {
         "\"sleeping_slope_deg\": {:.3f}, \"awake_slope_deg\": {:.3f}, "
         "\"sleeping_slope_fit_deg\": {:.3f}, \"awake_slope_fit_deg\": {:.3f}, "
         "\"sleeping_avalanche_sizes\": [{}], \"awake_avalanche_sizes\": [{}]}}\n",
-        o.grains, disks, grow.wall_s, grow.simulated_s, o.compare_drops, o.paired,
-        sleeping.per_drop(), all_awake.per_drop(), sleeping.per_simulated_s(),
+        o.grains, disks, grow.wall_s, grow.simulated_s, grow.mean_awake(), o.compare_drops,
+        o.paired, sleeping.per_drop(), all_awake.per_drop(), sleeping.per_simulated_s(),
         all_awake.per_simulated_s(), sleeping.mean_awake(), all_awake.mean_awake(), per_s_ratio,
         per_drop_ratio, sleeping.mean(&DropRecord::slope_deg),
         all_awake.mean(&DropRecord::slope_deg), sleeping.mean(&DropRecord::slope_fit_deg),

@@ -72,6 +72,9 @@ TEST(BenchSleeping, ContinuesOneHeapWithAndWithoutSleepingAndMeasuresBoth) {
   // All awake: every disk of the heap, and the new grain's, is integrated at every step.
   EXPECT_GE(number(json, "awake_mean_awake_disks"), disks + 5);
   EXPECT_LT(number(json, "sleeping_mean_awake_disks"), number(json, "awake_mean_awake_disks"));
+  // Growing with sleeping: at least the falling grain's disks, and never more than the heap.
+  EXPECT_GE(number(json, "grow_mean_awake_disks"), 5);
+  EXPECT_LT(number(json, "grow_mean_awake_disks"), disks);
   // Wall-time ratios are the benchmark's business, not a test's: only that they are reported.
   EXPECT_TRUE(std::isfinite(number(json, "speedup_per_drop")));
   for (const auto* branch : {"sleeping", "awake"}) {
