@@ -44,7 +44,8 @@ endif()
 # 4: an awake disk sliding along a sleeping one faster than 5 cm/s wakes it.
 # 5: sleeping defaults: wake, leave and slide speeds 1 cm/s (the avalanche tail at N = 300).
 # 6: sleeping defaults: wake and leave speeds 5 cm/s, slide speed 1 cm/s, and every drop ends
-#    with the whole heap woken (wake_all_every = 1; no slope stored at N = 1100).
+#    with the whole heap woken (wake_all_every = 1; at N = 1100 one of two seeds still stored a
+#    slope, studies/sleeping/README.md).
 set(SANDPILE_MODEL_VERSION 6)
 execute_process(COMMAND git describe --always --dirty WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
                 OUTPUT_VARIABLE SANDPILE_GIT_DESCRIBE OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)

@@ -56,8 +56,9 @@ struct SleepParams {
   // free grains do not hold. Awake, the heap passes such loads on within a millisecond. A
   // grain out of balance by more than about 5 % of its weight then moves on (0.05 g × the
   // sleep time of 4 ms is the sleep speed), and the rest fall asleep again. A refresh costs
-  // the whole heap for about the settle window. Without it, a 1100-grain heap stores a slope
-  // 5° steeper than its grains hold free (studies/sleeping/README.md).
+  // the whole heap for about the settle window. Without it, a 1100-grain heap stored a slope
+  // 5° steeper than its grains hold free. With it, one of two seeds still did: a steep heap at
+  // rest survives a refresh, which does not disturb it (studies/sleeping/README.md).
   std::int64_t wake_all_every = 1;
 };
 
