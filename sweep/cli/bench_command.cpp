@@ -145,10 +145,21 @@ void register_bench_command(CLI::App& app) {
                   "and sleeping is added")
       ->check(CLI::ExistingFile)
       ->needs(sleeping);
-  cmd->add_flag("--paired", o->sleeping.paired,
-                "Continue --sleeping's heap with every grain awake, and run each of its drops "
-                "also with sleeping from the same state, so that the avalanche sizes pair up")
+  auto* paired =
+      cmd->add_flag("--paired", o->sleeping.paired,
+                    "Continue --sleeping's heap with every grain awake, and run each of its drops "
+                    "also with sleeping from the same state, so that the avalanche sizes pair up")
+          ->needs(sleeping);
+  cmd->add_option("--compare-sleep", o->sleeping.compare_sleep_file,
+                  "Scene file whose [sleep] thresholds the compared drops with sleeping use; "
+                  "the heap still grows with its own")
+      ->check(CLI::ExistingFile)
       ->needs(sleeping);
+  cmd->add_option("--hold", o->sleeping.hold_s,
+                  "With --paired: before each drop, also leave the heap this many seconds "
+                  "without a new grain, awake and with sleeping, and count the grains it displaces")
+      ->check(CLI::PositiveNumber)
+      ->needs(paired);
   cmd->callback([o, sleeping] {
     if (sleeping->count() > 0) {
       o->sleeping.json = o->json;

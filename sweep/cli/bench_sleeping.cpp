@@ -4,8 +4,10 @@
 #include <fmt/ranges.h>
 
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <optional>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -67,6 +69,16 @@ DropsCost run_drops(Runner& runner, std::int64_t drops, bool progress, bool meas
   return c;
 }
 
+// Grains displaced when the state is left alone for hold_s.
+std::int64_t held_displacement(const SceneConfig& c, std::span<const std::byte> state,
+                               double hold_s) {
+  auto r = make_runner(c);
+  r->restore(state);
+  const auto before = centres_by_id(r->world());
+  r->advance(std::llround(hold_s / r->dt()));
+  return count_displaced(before, r->world(), DropMeasurement(c).threshold_m(), -1);
+}
+
 // sleep_speed replaces the default sleep speed when given.
 SceneConfig sleeping_heap(const SleepingBenchOptions& o, std::optional<double> sleep_speed) {
   SceneConfig c =
@@ -84,20 +96,31 @@ SceneConfig sleeping_heap(const SleepingBenchOptions& o, std::optional<double> s
 void run_sleeping_bench(const SleepingBenchOptions& o) {
   const SceneConfig with_sleep = sleeping_heap(o, std::nullopt);
   auto grower = make_runner(with_sleep);
-  const DropsCost grow = run_drops(*grower, o.grains, !o.json, false);
+  // Progress goes to stderr in either mode: a heap of 1100 grains takes hours to grow.
+  const DropsCost grow = run_drops(*grower, o.grains, true, false);
   const std::vector<std::byte> state = grower->checkpoint();
   const auto disks = grower->world().disks.size();
 
   // The same state continued twice; a sleep speed of 0 wakes every grain on restore.
-  auto asleep = make_runner(with_sleep);
-  auto awake = make_runner(sleeping_heap(o, 0));
+  SceneConfig compared = with_sleep;
+  if (!o.compare_sleep_file.empty()) compared.sleep = parse_scene_file(o.compare_sleep_file).sleep;
+  const SceneConfig all_awake_heap = sleeping_heap(o, 0);
+  auto asleep = make_runner(compared);
+  auto awake = make_runner(all_awake_heap);
   awake->restore(state);
   DropsCost sleeping, all_awake;
+  std::vector<std::int64_t> hold_awake, hold_sleeping;
   if (o.paired) {
     for (std::int64_t k = 0; k < o.compare_drops; ++k) {
-      asleep->restore(awake->checkpoint());
+      const std::vector<std::byte> before = awake->checkpoint();
+      if (o.hold_s > 0) {
+        hold_awake.push_back(held_displacement(all_awake_heap, before, o.hold_s));
+        hold_sleeping.push_back(held_displacement(compared, before, o.hold_s));
+      }
+      asleep->restore(before);
       sleeping.add(run_drops(*asleep, 1, false, true));
       all_awake.add(run_drops(*awake, 1, false, true));
+      fmt::print(stderr, "bench --sleeping: compared drop {} of {}\n", k + 1, o.compare_drops);
     }
   } else {
     asleep->restore(state);
@@ -118,14 +141,16 @@ void run_sleeping_bench(const SleepingBenchOptions& o) {
         "\"speedup_per_simulated_s\": {:.2f}, \"speedup_per_drop\": {:.2f}, "
         "\"sleeping_slope_deg\": {:.3f}, \"awake_slope_deg\": {:.3f}, "
         "\"sleeping_slope_fit_deg\": {:.3f}, \"awake_slope_fit_deg\": {:.3f}, "
-        "\"sleeping_avalanche_sizes\": [{}], \"awake_avalanche_sizes\": [{}]}}\n",
+        "\"sleeping_avalanche_sizes\": [{}], \"awake_avalanche_sizes\": [{}], "
+        "\"hold_s\": {}, \"sleeping_hold_displaced\": [{}], \"awake_hold_displaced\": [{}]}}\n",
         o.grains, disks, grow.wall_s, grow.simulated_s, grow.mean_awake(), o.compare_drops,
         o.paired, sleeping.per_drop(), all_awake.per_drop(), sleeping.per_simulated_s(),
         all_awake.per_simulated_s(), sleeping.mean_awake(), all_awake.mean_awake(), per_s_ratio,
         per_drop_ratio, sleeping.mean(&DropRecord::slope_deg),
         all_awake.mean(&DropRecord::slope_deg), sleeping.mean(&DropRecord::slope_fit_deg),
         all_awake.mean(&DropRecord::slope_fit_deg), sleeping.avalanche_sizes(),
-        all_awake.avalanche_sizes());
+        all_awake.avalanche_sizes(), o.hold_s, fmt::join(hold_sleeping, ", "),
+        fmt::join(hold_awake, ", "));
     return;
   }
   fmt::print(
@@ -149,6 +174,11 @@ void run_sleeping_bench(const SleepingBenchOptions& o) {
                c.mean(&DropRecord::slope_fit_deg), c.avalanche_sizes());
   fmt::print("speed-up of sleeping: {:.2f}x per simulated second, {:.2f}x per drop\n", per_s_ratio,
              per_drop_ratio);
+  if (o.hold_s > 0)
+    fmt::print(
+        "left {} s without a new grain before each drop, the heap displaced {} grains with "
+        "sleeping and {} awake\n",
+        o.hold_s, fmt::join(hold_sleeping, ", "), fmt::join(hold_awake, ", "));
 }
 
 }  // namespace sandpile::cli

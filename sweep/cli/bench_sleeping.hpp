@@ -21,6 +21,13 @@ struct SleepingBenchOptions {
   // sleeping from its state. Each avalanche size then has a partner from the same heap, and
   // what sleeping changes within a drop is told apart from what it changed in the heap's history.
   bool paired = false;
+  // A scene file whose [sleep] thresholds the sleeping branch of the compared drops uses; the
+  // heap still grows with the heap's own. Compares thresholds drop for drop on one heap.
+  std::string compare_sleep_file;
+  // With paired: before each compared drop, the awake branch's state is also left to itself
+  // for this long (s) without a new grain, once awake and once with sleeping, and the grains
+  // it displaces are counted. Tells a heap that lets go by itself from one the drop sets off.
+  double hold_s = 0;
   bool json = false;
 };
 

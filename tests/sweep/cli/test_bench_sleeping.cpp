@@ -130,4 +130,41 @@ TEST(BenchSleeping, PairedDropsWhereNothingFallsAsleepRepeatTheAwakeDrops) {
   std::remove(path.c_str());
 }
 
+// --compare-sleep gives the compared drops with sleeping their own thresholds, here a sleep
+// time longer than any drop: they must repeat the awake drops bit for bit, while the heap grows
+// as it does without the option.
+TEST(BenchSleeping, ComparedDropsTakeTheirThresholdsFromCompareSleep) {
+  const std::string path =
+      write_scene("bench_sleeping_compare.toml", "[drop]\ngrains = 1\n[sleep]\ntime = 100\n");
+  const std::string args = "--sleeping 4 --compare-drops 2 --json --paired";
+  const auto plain = run_bench(args);
+  const auto json = run_bench(args + " --compare-sleep " + path);
+  for (const auto* key : {"grow_simulated_s", "grow_mean_awake_disks"})
+    EXPECT_EQ(value_text(json, key), value_text(plain, key)) << key;
+  EXPECT_LT(number(plain, "sleeping_mean_awake_disks"), number(plain, "awake_mean_awake_disks"));
+  EXPECT_EQ(number(json, "sleeping_mean_awake_disks"), number(json, "awake_mean_awake_disks"));
+  EXPECT_EQ(value_text(json, "sleeping_slope_deg"), value_text(json, "awake_slope_deg"));
+  std::remove(path.c_str());
+}
+
+// --hold leaves each compared state alone without a new grain. A settled heap of four grains
+// displaces none in 50 ms; one whose drops are cut off after 3 ms, with the grain still in the
+// air (it falls 35 ms), displaces at least that grain, awake or with sleeping.
+TEST(BenchSleeping, HoldCountsTheGrainsAStateDisplacesWithoutANewOne) {
+  const std::string args = "--sleeping 4 --compare-drops 2 --json --paired --hold 0.05";
+  const auto settled = run_bench(args);
+  EXPECT_EQ(value_text(settled, "awake_hold_displaced"), "[0, 0]");
+  EXPECT_EQ(value_text(settled, "sleeping_hold_displaced"), "[0, 0]");
+  const std::string path =
+      write_scene("bench_sleeping_hold.toml", "[drop]\ngrains = 1\nmax_time = 0.003\n");
+  const auto falling = run_bench(args + " --scene " + path);
+  for (const auto* key : {"awake_hold_displaced", "sleeping_hold_displaced"}) {
+    const auto list = value_text(falling, key);
+    EXPECT_EQ(list_length(falling, key), 2u) << key;
+    EXPECT_EQ(list.find("[0"), std::string::npos) << key << " " << list;
+    EXPECT_EQ(list.find(" 0]"), std::string::npos) << key << " " << list;
+  }
+  std::remove(path.c_str());
+}
+
 }  // namespace
