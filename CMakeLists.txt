@@ -46,7 +46,9 @@ endif()
 # 6: sleeping defaults: wake and leave speeds 5 cm/s, slide speed 1 cm/s, and every drop ends
 #    with the whole heap woken (wake_all_every = 1; at N = 1100 one of two seeds still stored a
 #    slope, studies/sleeping/README.md).
-set(SANDPILE_MODEL_VERSION 6)
+# 7: sleeping default: closing wake speed 1 cm/s (drop for drop, 5 cm/s lost the avalanches
+#    that awake grains start); the refresh time after a refresh, off by default.
+set(SANDPILE_MODEL_VERSION 7)
 execute_process(COMMAND git describe --always --dirty WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
                 OUTPUT_VARIABLE SANDPILE_GIT_DESCRIBE OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
 if(NOT SANDPILE_GIT_DESCRIBE)

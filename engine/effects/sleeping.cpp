@@ -68,6 +68,7 @@ bool SleepState::in_balance(const World& w, const Grain& gr) const {
 }
 
 bool SleepState::update(World& w, Spins* spins, Integrator& integ, double now_s) {
+  if (now_s < awake_until_) return false;
   auto& d = w.disks;
   const double v2 = params_.sleep_speed_m_s * params_.sleep_speed_m_s;
   bool any = false;

@@ -8,6 +8,7 @@
 #pragma once
 
 #include <cstdint>
+#include <limits>
 #include <string_view>
 #include <vector>
 
@@ -21,12 +22,15 @@ namespace sandpile {
 struct SleepParams {
   double sleep_speed_m_s = 2e-3;  // a grain whose disks are all slower than this …
   double sleep_time_s = 4e-3;     // … for this long falls asleep
-  // An awake disk closing on a sleeping one faster than this wakes it (an impact) …
-  double wake_speed_m_s = 5e-2;
-  // … and so does one leaving it faster than this (its support moving away). Both are above
-  // the few mm/s at which an impact's elastic waves rattle a heap (at 5 mm/s they woke most
-  // of a 100-grain heap at every drop). With these two at 1 cm/s as well, a heap of 300 grains
-  // keeps its large avalanches about as well, at about twice the cost (studies/sleeping/README.md).
+  // An awake disk closing on a sleeping one faster than this wakes it (an impact). Drop for
+  // drop, from the same states of two 300-grain heaps, the avalanches that every grain awake
+  // starts need it at 1 cm/s: at 5 cm/s, 5 of 6 such avalanches of 10 grains or more did not
+  // start, at 1 cm/s 2 of 6 did not, for 1.1–1.2 times the awake disks. It stays above the few
+  // mm/s at which an impact's elastic waves rattle a heap (at 5 mm/s they woke most of a
+  // 100-grain heap at every drop; studies/sleeping/README.md).
+  double wake_speed_m_s = 1e-2;
+  // … and so does one leaving it faster than this (its support moving away). At 1 cm/s as
+  // well the same drops kept their avalanches no better.
   double leave_speed_m_s = 5e-2;
   // … and so does one sliding along it faster than this. A sleeper is rigid: a grain running
   // down the flank glides over a frozen surface that neither yields nor is dislodged, and the
@@ -57,9 +61,16 @@ struct SleepParams {
   // grain out of balance by more than about 5 % of its weight then moves on (0.05 g × the
   // sleep time of 4 ms is the sleep speed), and the rest fall asleep again. A refresh costs
   // the whole heap for about the settle window. Without it, a 1100-grain heap stored a slope
-  // 5° steeper than its grains hold free. With it, one of two seeds still did: a steep heap at
-  // rest survives a refresh, which does not disturb it (studies/sleeping/README.md).
+  // 5° steeper than its grains hold free. With it, one of two seeds still did: that heap lets
+  // go by itself once awake, but slower than its grains fall asleep again (refresh_time).
   std::int64_t wake_all_every = 1;
+  // After a refresh nothing falls asleep for this long (s), and the drop goes on at least as
+  // long; 0 = only the sleep time. Woken for good, the 1100-grain heap of seed 2 that had
+  // survived its refreshes let go by itself: 16 disks faster than 1 cm/s after 20 ms, 276
+  // after 40 ms, 1511 after 60 ms and 576 grains displaced in 0.4 s. Within the 4 ms sleep
+  // time its grains stayed below the sleep speed and fell asleep again, so a refresh shorter
+  // than that growth leaves such a heap standing (studies/sleeping/README.md).
+  double refresh_time_s = 0;
 };
 
 struct Sleeping {
@@ -111,6 +122,9 @@ class SleepState {
   void release_holds() { std::fill(held_.begin(), held_.end(), 0); }
   // Wakes every sleeping grain (wake_all_every); returns true if any woke.
   bool wake_all(const World& w);
+  // Until this simulated time (s) no grain falls asleep: the refresh_time after a refresh.
+  void stay_awake_until(double t_s) { awake_until_ = t_s; }
+  double awake_until() const { return awake_until_; }
 
   // Checkpoint state.
   const std::vector<std::uint8_t>& grain_asleep_view() const { return grain_asleep_; }
@@ -135,6 +149,8 @@ class SleepState {
   std::vector<std::int32_t> awake_disks_, awake_grains_;
   std::vector<std::int32_t> wake_, woken_disks_;
   std::int64_t wakes_ = 0;
+  // Not checkpointed: every drop ends by clearing it.
+  double awake_until_ = -std::numeric_limits<double>::infinity();
 };
 
 // Stands in for SleepState in scenes without sleeping.

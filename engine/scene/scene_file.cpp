@@ -121,6 +121,7 @@ void read_sleep(TableReader& t, SleepParams& p) {
   // Below 1 too: a sleeper left with no contact at all is out of balance by its weight.
   set_if(t.number("balance", 0, 1, false, true), p.balance_fraction);
   set_if(t.integer("wake_all_every", 0, 100'000'000), p.wake_all_every);
+  set_if(t.number("refresh_time", 0, inf), p.refresh_time_s);
 }
 
 BodySpec read_body(TableReader& t) {

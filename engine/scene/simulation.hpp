@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <limits>
 
 #include "engine/effects/disk_contact.hpp"
 #include "engine/effects/sleeping.hpp"
@@ -99,10 +100,16 @@ class Simulation final : public Runner {
         if (quiet_since < 0) quiet_since = world_.time_s;
         if (world_.time_s - quiet_since >= dp.settle_window_s) {
           if constexpr (sleeping) {
+            // A full settle window after the refresh time, in which its grains fall asleep.
+            if (world_.time_s < sleep_.awake_until()) {
+              quiet_since = -1;
+              continue;
+            }
             // The refresh comes first: the grains it sets moving must settle within this drop.
             if (refresh_due) {
               refresh_due = false;
               if (sleep_.wake_all(world_)) {
+                sleep_.stay_awake_until(world_.time_s + sleep_.params().refresh_time_s);
                 neighbors_.invalidate();
                 quiet_since = -1;
                 continue;
@@ -122,7 +129,12 @@ class Simulation final : public Runner {
         quiet_since = -1;
       }
     }
-    if constexpr (sleeping) sleep_.release_holds();
+    if constexpr (sleeping) {
+      sleep_.release_holds();
+      // A drop cut off by its cap within the refresh time ends it too: the state between drops
+      // (the checkpoint) holds no pending refresh time.
+      sleep_.stay_awake_until(-std::numeric_limits<double>::infinity());
+    }
     ev.settle_time_s = (ev.settled ? quiet_since : world_.time_s) - t0;
     ev.steps = steps_ - steps0;
     ev.grains_lost = lost_grains_;

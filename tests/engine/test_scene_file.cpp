@@ -79,6 +79,12 @@ TEST(SceneFile, WrongTypeAndOutOfRangeValuesAreRefused) {
   EXPECT_EQ(parse_scene_text(std::string(good_pile) + "[sleep]\nwake_all_every = 3\n", "g.toml")
                 .sleep.wake_all_every,
             3);
+  EXPECT_NE(error_of(std::string(good_pile) + "[sleep]\nrefresh_time = -0.01\n")
+                .find("sleep.refresh_time"),
+            std::string::npos);
+  EXPECT_EQ(parse_scene_text(std::string(good_pile) + "[sleep]\nrefresh_time = 0.05\n", "g.toml")
+                .sleep.refresh_time_s,
+            0.05);
 }
 
 TEST(SceneFile, ImpossibleCombinationsAreRefused) {

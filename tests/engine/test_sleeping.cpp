@@ -351,6 +351,32 @@ TEST(WakeAll, OnlyEveryNthDropWakesTheHeap) {
             0.9 * c.sleep.sleep_time_s / third->dt() * (third->world().disks.size() - 5));
 }
 
+// A refresh time keeps the whole heap awake for that long: the refreshed drop costs at least
+// every disk for the refresh time on top of the drop without it, and ends with the heap asleep
+// again. Before the refresh the two drops are the same, bit for bit.
+TEST(WakeAll, ARefreshTimeKeepsTheWholeHeapAwakeThatLong) {
+  auto brief = make_runner(rigid_pile(3));
+  SceneConfig held_config = rigid_pile(3);
+  held_config.sleep.refresh_time_s = 0.03;
+  auto held = make_runner(held_config);
+  for (int k = 1; k <= 2; ++k) {
+    const auto a = brief->drop_one();
+    const auto b = held->drop_one();
+    EXPECT_EQ(a.disk_steps, b.disk_steps) << "drop " << k;
+  }
+  const auto a = brief->drop_one();
+  const auto b = held->drop_one();
+  ASSERT_TRUE(b.settled);
+  const double disks = held->world().disks.size();
+  EXPECT_GT(b.disk_steps - a.disk_steps, 0.9 * 0.03 / held->dt() * (disks - 5));
+  EXPECT_GT(b.settle_time_s, a.settle_time_s + 0.03);
+  // Asleep again at the end: with wake speeds of 10 m/s the next drop integrates the new grain
+  // and little else, not the heap for another sleep time.
+  const auto next = held->drop_one();
+  EXPECT_LT(next.disk_steps - 5.0 * static_cast<double>(next.steps),
+            0.5 * held_config.sleep.sleep_time_s / held->dt() * disks);
+}
+
 TEST(WakeAll, WakesEverySleeperAndListsItsDisks) {
   auto run = make_runner(pile(effect_sleeping));
   for (int k = 0; k < 4; ++k) run->drop_one();
