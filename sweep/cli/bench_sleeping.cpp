@@ -95,6 +95,9 @@ SceneConfig sleeping_heap(const SleepingBenchOptions& o, std::optional<double> s
 
 void run_sleeping_bench(const SleepingBenchOptions& o) {
   const SceneConfig with_sleep = sleeping_heap(o, std::nullopt);
+  // Read before the growth, which may take hours, so that a bad file fails at once.
+  SceneConfig compared = with_sleep;
+  if (!o.compare_sleep_file.empty()) compared.sleep = parse_scene_file(o.compare_sleep_file).sleep;
   auto grower = make_runner(with_sleep);
   // Progress goes to stderr in either mode: a heap of 1100 grains takes hours to grow.
   const DropsCost grow = run_drops(*grower, o.grains, true, false);
@@ -102,8 +105,6 @@ void run_sleeping_bench(const SleepingBenchOptions& o) {
   const auto disks = grower->world().disks.size();
 
   // The same state continued twice; a sleep speed of 0 wakes every grain on restore.
-  SceneConfig compared = with_sleep;
-  if (!o.compare_sleep_file.empty()) compared.sleep = parse_scene_file(o.compare_sleep_file).sleep;
   const SceneConfig all_awake_heap = sleeping_heap(o, 0);
   auto asleep = make_runner(compared);
   auto awake = make_runner(all_awake_heap);

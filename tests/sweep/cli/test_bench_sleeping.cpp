@@ -167,4 +167,24 @@ TEST(BenchSleeping, HoldCountsTheGrainsAStateDisplacesWithoutANewOne) {
   std::remove(path.c_str());
 }
 
+// A bad --compare-sleep file is refused, naming the file and the key, before the heap grows
+// (which for 1100 grains takes hours): no progress of the growth comes first.
+TEST(BenchSleeping, ABadCompareSleepFileFailsBeforeTheHeapGrows) {
+  const std::string path =
+      write_scene("bench_sleeping_bad.toml", "[drop]\ngrains = 1\n[sleep]\ntime = -1\n");
+  const std::string cmd = std::string(SANDPILE_BINARY) +
+                          " bench --sleeping 50 --compare-drops 1 --json --compare-sleep " + path +
+                          " 2>&1";
+  std::FILE* pipe = popen(cmd.c_str(), "r");
+  ASSERT_NE(pipe, nullptr);
+  std::string out;
+  char buf[4096];
+  while (const auto n = std::fread(buf, 1, sizeof buf, pipe)) out.append(buf, n);
+  EXPECT_NE(pclose(pipe), 0) << out;
+  EXPECT_NE(out.find("bench_sleeping_bad.toml"), std::string::npos) << out;
+  EXPECT_NE(out.find("sleep.time"), std::string::npos) << out;
+  EXPECT_EQ(out.find("grains in"), std::string::npos) << out;
+  std::remove(path.c_str());
+}
+
 }  // namespace
