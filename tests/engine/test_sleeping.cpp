@@ -377,6 +377,34 @@ TEST(WakeAll, ARefreshTimeKeepsTheWholeHeapAwakeThatLong) {
             0.5 * held_config.sleep.sleep_time_s / held->dt() * disks);
 }
 
+// A drop cut off by its cap within the refresh time ends the refresh time with it: a run
+// restored from the checkpoint after such drops goes on bit for bit as the run that was never
+// interrupted. The drops settle without the refresh time, so their cap falls within it.
+TEST(WakeAll, ADropCappedWithinTheRefreshTimeLeavesNothingOutsideTheCheckpoint) {
+  SceneConfig c = pile(effect_sleeping);
+  c.sleep.refresh_time_s = 10;
+  SceneConfig brief = c;
+  brief.sleep.refresh_time_s = 0;
+  auto free = make_runner(brief);
+  auto through = make_runner(c);
+  auto first = make_runner(c);
+  for (int k = 1; k <= 3; ++k) {
+    EXPECT_TRUE(free->drop_one().settled) << "drop " << k;
+    const auto ev = through->drop_one();
+    // The first drop has no sleeper to refresh.
+    if (k > 1) {
+      EXPECT_FALSE(ev.settled) << "drop " << k;
+    }
+    first->drop_one();
+  }
+  auto resumed = make_runner(c);
+  resumed->restore(first->checkpoint());
+  const auto a = through->drop_one();
+  const auto b = resumed->drop_one();
+  EXPECT_EQ(a.disk_steps, b.disk_steps);
+  EXPECT_EQ(through->world().disks.position, resumed->world().disks.position);
+}
+
 TEST(WakeAll, WakesEverySleeperAndListsItsDisks) {
   auto run = make_runner(pile(effect_sleeping));
   for (int k = 0; k < 4; ++k) run->drop_one();
