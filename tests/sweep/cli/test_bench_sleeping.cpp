@@ -12,15 +12,26 @@
 
 namespace {
 
-std::string run_bench(const std::string& args) {
+struct Ran {
+  std::string out;  // stdout and stderr
+  int status = -1;  // as pclose gives it
+};
+
+Ran run_sandpile_bench(const std::string& args) {
   const std::string cmd = std::string(SANDPILE_BINARY) + " bench " + args + " 2>&1";
+  Ran r;
   std::FILE* pipe = popen(cmd.c_str(), "r");
-  if (pipe == nullptr) return {};
-  std::string out;
+  if (pipe == nullptr) return r;
   char buf[4096];
-  while (const auto n = std::fread(buf, 1, sizeof buf, pipe)) out.append(buf, n);
-  EXPECT_EQ(pclose(pipe), 0) << out;
-  return out;
+  while (const auto n = std::fread(buf, 1, sizeof buf, pipe)) r.out.append(buf, n);
+  r.status = pclose(pipe);
+  return r;
+}
+
+std::string run_bench(const std::string& args) {
+  const auto r = run_sandpile_bench(args);
+  EXPECT_EQ(r.status, 0) << r.out;
+  return r.out;
 }
 
 // The text after `"key": ` in the one-line JSON, or npos. (No std::regex: GCC 12 warns inside it
@@ -172,15 +183,9 @@ TEST(BenchSleeping, HoldCountsTheGrainsAStateDisplacesWithoutANewOne) {
 TEST(BenchSleeping, ABadCompareSleepFileFailsBeforeTheHeapGrows) {
   const std::string path =
       write_scene("bench_sleeping_bad.toml", "[drop]\ngrains = 1\n[sleep]\ntime = -1\n");
-  const std::string cmd = std::string(SANDPILE_BINARY) +
-                          " bench --sleeping 50 --compare-drops 1 --json --compare-sleep " + path +
-                          " 2>&1";
-  std::FILE* pipe = popen(cmd.c_str(), "r");
-  ASSERT_NE(pipe, nullptr);
-  std::string out;
-  char buf[4096];
-  while (const auto n = std::fread(buf, 1, sizeof buf, pipe)) out.append(buf, n);
-  EXPECT_NE(pclose(pipe), 0) << out;
+  const auto [out, status] =
+      run_sandpile_bench("--sleeping 50 --compare-drops 1 --json --compare-sleep " + path);
+  EXPECT_NE(status, 0) << out;
   EXPECT_NE(out.find("bench_sleeping_bad.toml"), std::string::npos) << out;
   EXPECT_NE(out.find("sleep.time"), std::string::npos) << out;
   EXPECT_EQ(out.find("grains in"), std::string::npos) << out;
