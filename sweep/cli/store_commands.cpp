@@ -14,6 +14,7 @@
 
 #include "engine/render/pile_picture.hpp"
 #include "sweep/cli/commands.hpp"
+#include "sweep/cli/run_drops.hpp"
 #include "sweep/store/merge.hpp"
 #include "sweep/store/query.hpp"
 #include "sweep/store/schema.hpp"
@@ -23,6 +24,12 @@
 namespace sandpile::cli {
 
 namespace {
+
+store::OutputFormat output_format(bool csv, bool json) {
+  return csv    ? store::OutputFormat::csv
+         : json ? store::OutputFormat::json
+                : store::OutputFormat::table;
+}
 
 void print_query(store::SqliteDb& db, std::string_view sql) {
   store::write_result(store::run_query(db, sql), store::OutputFormat::table, std::cout);
@@ -58,10 +65,7 @@ struct QueryOptions {
 
 void query(const QueryOptions& o) {
   store::SqliteDb db = store::open_store_read_only(o.db);
-  const auto format = o.csv    ? store::OutputFormat::csv
-                      : o.json ? store::OutputFormat::json
-                               : store::OutputFormat::table;
-  store::write_query(db, o.sql, format, std::cout);
+  store::write_query(db, o.sql, output_format(o.csv, o.json), std::cout);
 }
 
 void export_command(const std::string& path, const std::string& table, const std::string& out) {
@@ -120,6 +124,23 @@ std::string resolve_run(store::SqliteDb& db, const std::string& prefix) {
   return ids.front();
 }
 
+struct StatusOptions {
+  std::string db, run;
+  bool csv = false, json = false;
+};
+
+// One run's drops so far; the line that says where they come from goes to stderr, so that
+// the CSV or JSON on stdout stays clean.
+void run_status(const StatusOptions& o) {
+  store::SqliteDb db = store::open_store_read_only(o.db);
+  const std::string run = resolve_run(db, o.run);
+  const RunDrops drops = run_drops(db, run);
+  fmt::print(stderr, "run {} ({}): {} of {} drops{}\n", run, drops.status,
+             drops.records.rows.size(), drops.planned,
+             drops.from_checkpoint ? ", from its latest checkpoint" : "");
+  store::write_result(drops.records, output_format(o.csv, o.json), std::cout);
+}
+
 std::vector<std::int64_t> snapshot_drops(store::SqliteDb& db, const std::string& run) {
   store::Statement select =
       db.prepare("SELECT \"drop\" FROM snapshots WHERE run_id = ?1 ORDER BY \"drop\"");
@@ -164,10 +185,19 @@ void snapshot(const SnapshotOptions& o) {
 }  // namespace
 
 void register_store_commands(CLI::App& app) {
-  auto db = std::make_shared<std::string>();
-  auto* status_cmd = app.add_subcommand("status", "Summarise the studies and runs of a store");
-  status_cmd->add_option("db", *db, "Result store (SQLite)")->required()->check(CLI::ExistingFile);
-  status_cmd->callback([db] { status(*db); });
+  auto st = std::make_shared<StatusOptions>();
+  auto* status_cmd = app.add_subcommand(
+      "status", "Summarise the studies and runs of a store; with --run, one run's drops so far");
+  status_cmd->add_option("db", st->db, "Result store (SQLite)")
+      ->required()
+      ->check(CLI::ExistingFile);
+  auto* status_run =
+      status_cmd->add_option("--run", st->run,
+                             "Run id or unique prefix: its drops so far, from the stored rows or, "
+                             "while it runs or after an interruption, from its latest checkpoint");
+  auto* status_csv = status_cmd->add_flag("--csv", st->csv, "CSV")->needs(status_run);
+  status_cmd->add_flag("--json", st->json, "JSON")->needs(status_run)->excludes(status_csv);
+  status_cmd->callback([st] { st->run.empty() ? status(st->db) : run_status(*st); });
 
   auto q = std::make_shared<QueryOptions>();
   auto* query_cmd = app.add_subcommand("query", "Run one read-only SQL statement on a store");

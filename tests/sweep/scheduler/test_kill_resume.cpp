@@ -5,7 +5,10 @@
 
 #include <chrono>
 #include <functional>
+#include <sstream>
+#include <string>
 #include <thread>
+#include <vector>
 
 #include "scheduler_test_support.hpp"
 
@@ -35,6 +38,30 @@ Progress progress_of(const std::filesystem::path& db) {
   } catch (const std::exception&) {
     return {};  // not yet a store: the process is still creating it
   }
+}
+
+// The data lines of `status --run ... --csv`, each without its wall_s field (the one column a
+// repeated run does not reproduce); the line on stderr that shares the output is skipped.
+std::vector<std::string> drop_lines(const std::string& output) {
+  std::istringstream in(output);
+  std::string line;
+  std::vector<std::string> header, lines;
+  while (std::getline(in, line)) {
+    std::vector<std::string> fields;
+    std::istringstream f(line);
+    for (std::string field; std::getline(f, field, ',');) fields.push_back(field);
+    if (fields.empty()) continue;
+    if (fields.front() == "drop") {
+      header = fields;
+      continue;
+    }
+    if (header.empty() || fields.size() != header.size()) continue;
+    std::string kept;
+    for (std::size_t k = 0; k < fields.size(); ++k)
+      if (header[k] != "wall_s") kept += fields[k] + ",";
+    lines.push_back(kept);
+  }
+  return lines;
 }
 
 struct KillResume : ::testing::Test {
@@ -120,6 +147,49 @@ TEST_F(KillResume, SigintCheckpointsExitsCleanlyAndResumes) {
   const ProcessResult resumed = run_sandpile(args(db), dir);
   ASSERT_EQ(resumed.exit_code, 0) << resumed.output;
   EXPECT_EQ(first_difference(contents(reference), contents(db)), "");
+}
+
+// Until a run ends its drops travel in its checkpoint. `status --run` shows them there, and they
+// are the first drops of the same run in a sweep that was never interrupted.
+TEST_F(KillResume, StatusShowsTheDropsAnInterruptedRunHasCheckpointed) {
+  const auto reference = dir / "reference.sqlite";
+  ASSERT_EQ(run_sandpile(args(reference), dir).exit_code, 0);
+  const auto db = dir / "stopped.sqlite";
+  ProcessResult result;
+  ASSERT_TRUE(interrupt_when(
+      db, SIGINT, [](const Progress& p) { return p.done >= 1 && p.early_checkpoints >= 1; },
+      result));
+  const auto checkpointed = rows(db,
+                                 "SELECT c.run_id, c.\"drop\" FROM checkpoints c JOIN runs r "
+                                 "ON r.id = c.run_id WHERE r.status = 'pending' LIMIT 1");
+  ASSERT_EQ(checkpointed.size(), 1u) << result.output;
+  const std::string run = checkpointed.front().substr(0, checkpointed.front().find('|'));
+  const long drops = std::stol(checkpointed.front().substr(run.size() + 1));
+
+  const ProcessResult so_far =
+      run_sandpile({"status", db.string(), "--run", run.substr(0, 10), "--csv"}, dir);
+  ASSERT_EQ(so_far.exit_code, 0) << so_far.output;
+  EXPECT_NE(so_far.output.find("from its latest checkpoint"), std::string::npos) << so_far.output;
+  const ProcessResult whole =
+      run_sandpile({"status", reference.string(), "--run", run, "--csv"}, dir);
+  ASSERT_EQ(whole.exit_code, 0) << whole.output;
+  const auto partial = drop_lines(so_far.output);
+  const auto complete = drop_lines(whole.output);
+  ASSERT_EQ(static_cast<long>(partial.size()), drops) << so_far.output;
+  ASSERT_EQ(complete.size(), 10u) << whole.output;
+  for (long k = 0; k < drops; ++k) EXPECT_EQ(partial[k], complete[k]) << "drop " << k + 1;
+
+  // A run never started has nothing to show, and says so.
+  const auto untouched = rows(db,
+                              "SELECT id FROM runs WHERE status = 'pending' AND id NOT IN "
+                              "(SELECT run_id FROM checkpoints) LIMIT 1");
+  ASSERT_EQ(untouched.size(), 1u);
+  const ProcessResult none = run_sandpile({"status", db.string(), "--run", untouched.front()}, dir);
+  EXPECT_NE(none.exit_code, 0);
+  EXPECT_NE(none.output.find("has no drops yet"), std::string::npos) << none.output;
+  EXPECT_NE(none.output.find(untouched.front()), std::string::npos) << none.output;
+  // --csv belongs to --run.
+  EXPECT_NE(run_sandpile({"status", db.string(), "--csv"}, dir).exit_code, 0);
 }
 
 }  // namespace
