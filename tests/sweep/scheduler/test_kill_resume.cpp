@@ -128,7 +128,10 @@ TEST_F(KillResume, KilledSeveralTimesAndResumedEqualsAnUninterruptedSweep) {
   EXPECT_GT(count(db, "SELECT max(attempts) FROM runs"), 1);
 }
 
+// Runs of 20 drops: one whose checkpoint came at drop 6 or before is still running when the
+// signal arrives, even on a loaded machine (with 10 drops it sometimes ended first).
 TEST_F(KillResume, SigintCheckpointsExitsCleanlyAndResumes) {
+  study = write_file(dir / "longer.toml", small_study_text("longer", "", 20));
   const auto reference = dir / "reference.sqlite";
   ASSERT_EQ(run_sandpile(args(reference), dir).exit_code, 0);
   const auto db = dir / "stopped.sqlite";
@@ -152,6 +155,7 @@ TEST_F(KillResume, SigintCheckpointsExitsCleanlyAndResumes) {
 // Until a run ends its drops travel in its checkpoint. `status --run` shows them there, and they
 // are the first drops of the same run in a sweep that was never interrupted.
 TEST_F(KillResume, StatusShowsTheDropsAnInterruptedRunHasCheckpointed) {
+  study = write_file(dir / "longer.toml", small_study_text("longer", "", 20));
   const auto reference = dir / "reference.sqlite";
   ASSERT_EQ(run_sandpile(args(reference), dir).exit_code, 0);
   const auto db = dir / "stopped.sqlite";
@@ -176,7 +180,7 @@ TEST_F(KillResume, StatusShowsTheDropsAnInterruptedRunHasCheckpointed) {
   const auto partial = drop_lines(so_far.output);
   const auto complete = drop_lines(whole.output);
   ASSERT_EQ(static_cast<long>(partial.size()), drops) << so_far.output;
-  ASSERT_EQ(complete.size(), 10u) << whole.output;
+  ASSERT_EQ(complete.size(), 20u) << whole.output;
   for (long k = 0; k < drops; ++k) EXPECT_EQ(partial[k], complete[k]) << "drop " << k + 1;
 
   // A run never started has nothing to show, and says so.
