@@ -48,7 +48,9 @@ endif()
 #    slope, studies/sleeping/README.md).
 # 7: sleeping default: closing wake speed 1 cm/s (drop for drop, 5 cm/s lost the avalanches
 #    that awake grains start); the refresh time after a refresh, off by default.
-set(SANDPILE_MODEL_VERSION 7)
+# 8: sleeping defaults: the refresh at every fifth drop, and the heap kept awake 50 ms after it
+#    (refresh_time; at N = 1100 version 7 still stored a slope).
+set(SANDPILE_MODEL_VERSION 8)
 execute_process(COMMAND git describe --always --dirty WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
                 OUTPUT_VARIABLE SANDPILE_GIT_DESCRIBE OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
 if(NOT SANDPILE_GIT_DESCRIBE)

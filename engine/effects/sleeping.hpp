@@ -63,14 +63,17 @@ struct SleepParams {
   // the whole heap for about the settle window. Without it, a 1100-grain heap stored a slope
   // 5° steeper than its grains hold free. With it, one of two seeds still did: that heap lets
   // go by itself once awake, but slower than its grains fall asleep again (refresh_time).
-  std::int64_t wake_all_every = 1;
+  // Every fifth drop, with the refresh time below, costs about what every drop without it did.
+  std::int64_t wake_all_every = 5;
   // After a refresh nothing falls asleep for this long (s), and the drop goes on at least as
   // long; 0 = only the sleep time. Woken for good, the 1100-grain heap of seed 2 that had
   // survived its refreshes let go by itself: 16 disks faster than 1 cm/s after 20 ms, 276
   // after 40 ms, 1511 after 60 ms and 576 grains displaced in 0.4 s. Within the 4 ms sleep
   // time its grains stayed below the sleep speed and fell asleep again, so a refresh shorter
-  // than that growth leaves such a heap standing (studies/sleeping/README.md).
-  double refresh_time_s = 0;
+  // than that growth leaves such a heap standing. With 50 ms, seed 2's heap grown to 875
+  // grains stood at 20°, and awake drops from it released no more than sleeping ones
+  // (studies/sleeping/README.md).
+  double refresh_time_s = 0.05;
 };
 
 struct Sleeping {

@@ -296,11 +296,13 @@ TEST(BalanceCheckTorque, AGrainTippedOnItsCornersWakesAndOneEvenlyBorneDoesNot) 
 }
 
 // Wake speeds no impact reaches: each new grain comes to rest on a rigid heap whose sleepers
-// never take up its weight. `wake_all_every` wakes the whole heap at the end of every drop.
+// never take up its weight. `wake_all_every` wakes the whole heap at the end of every n-th
+// drop, which then falls asleep again after the sleep time (no refresh time).
 SceneConfig rigid_pile(std::int64_t wake_all_every) {
   auto c = pile(effect_sleeping);
   c.sleep.wake_speed_m_s = c.sleep.leave_speed_m_s = c.sleep.slide_speed_m_s = 10;
   c.sleep.wake_all_every = wake_all_every;
+  c.sleep.refresh_time_s = 0;
   return c;
 }
 
@@ -382,6 +384,7 @@ TEST(WakeAll, ARefreshTimeKeepsTheWholeHeapAwakeThatLong) {
 // interrupted. The drops settle without the refresh time, so their cap falls within it.
 TEST(WakeAll, ADropCappedWithinTheRefreshTimeLeavesNothingOutsideTheCheckpoint) {
   SceneConfig c = pile(effect_sleeping);
+  c.sleep.wake_all_every = 1;
   c.sleep.refresh_time_s = 10;
   SceneConfig brief = c;
   brief.sleep.refresh_time_s = 0;
