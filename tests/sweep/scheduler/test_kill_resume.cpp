@@ -128,17 +128,25 @@ TEST_F(KillResume, KilledSeveralTimesAndResumedEqualsAnUninterruptedSweep) {
   EXPECT_GT(count(db, "SELECT max(attempts) FROM runs"), 1);
 }
 
-// Runs of 20 drops: one whose checkpoint came at drop 6 or before is still running when the
-// signal arrives, even on a loaded machine (with 10 drops it sometimes ended first).
-TEST_F(KillResume, SigintCheckpointsExitsCleanlyAndResumes) {
-  study = write_file(dir / "longer.toml", small_study_text("longer", "", 20));
-  const auto reference = dir / "reference.sqlite";
-  ASSERT_EQ(run_sandpile(args(reference), dir).exit_code, 0);
-  const auto db = dir / "stopped.sqlite";
+// A sweep of 20-drop runs, run whole into `reference` and stopped with SIGINT into `db` once
+// one run is done and another has checkpointed at drop 6 or before. With 20 drops that run is
+// still running when the signal arrives, even on a loaded machine; with 10 it sometimes ended
+// first.
+struct SigintStop : KillResume {
+  std::filesystem::path reference = dir / "reference.sqlite";
+  std::filesystem::path db = dir / "stopped.sqlite";
   ProcessResult result;
-  ASSERT_TRUE(interrupt_when(
-      db, SIGINT, [](const Progress& p) { return p.done >= 1 && p.early_checkpoints >= 1; },
-      result));
+
+  void SetUp() override {
+    study = write_file(dir / "longer.toml", small_study_text("longer", "", 20));
+    ASSERT_EQ(run_sandpile(args(reference), dir).exit_code, 0);
+    ASSERT_TRUE(interrupt_when(
+        db, SIGINT, [](const Progress& p) { return p.done >= 1 && p.early_checkpoints >= 1; },
+        result));
+  }
+};
+
+TEST_F(SigintStop, CheckpointsExitsCleanlyAndResumes) {
   EXPECT_EQ(result.exit_code, 128 + SIGINT) << result.output;
   EXPECT_NE(result.output.find("checkpointing"), std::string::npos) << result.output;
   // Nothing left running: the interrupted runs were checkpointed and released.
@@ -154,15 +162,7 @@ TEST_F(KillResume, SigintCheckpointsExitsCleanlyAndResumes) {
 
 // Until a run ends its drops travel in its checkpoint. `status --run` shows them there, and they
 // are the first drops of the same run in a sweep that was never interrupted.
-TEST_F(KillResume, StatusShowsTheDropsAnInterruptedRunHasCheckpointed) {
-  study = write_file(dir / "longer.toml", small_study_text("longer", "", 20));
-  const auto reference = dir / "reference.sqlite";
-  ASSERT_EQ(run_sandpile(args(reference), dir).exit_code, 0);
-  const auto db = dir / "stopped.sqlite";
-  ProcessResult result;
-  ASSERT_TRUE(interrupt_when(
-      db, SIGINT, [](const Progress& p) { return p.done >= 1 && p.early_checkpoints >= 1; },
-      result));
+TEST_F(SigintStop, StatusShowsTheDropsAnInterruptedRunHasCheckpointed) {
   const auto checkpointed = rows(db,
                                  "SELECT c.run_id, c.\"drop\" FROM checkpoints c JOIN runs r "
                                  "ON r.id = c.run_id WHERE r.status = 'pending' LIMIT 1");
