@@ -17,7 +17,7 @@ target_include_directories(sandpile_cli PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(sandpile_cli PUBLIC sandpile_engine sandpile_render CLI11::CLI11 fmt::fmt PRIVATE sandpile_warnings)
 
 add_executable(sandpile cli/main.cpp cli/check_command.cpp cli/run_command.cpp cli/store_commands.cpp
-  cli/run_drops.cpp)
+  cli/drops_so_far.cpp)
 target_link_libraries(sandpile PRIVATE sandpile_cli sandpile_study sandpile_scheduler sandpile_warnings)
 if(TARGET sandpile_analysis)
   target_link_libraries(sandpile PRIVATE sandpile_analysis)

@@ -14,7 +14,7 @@
 
 #include "engine/render/pile_picture.hpp"
 #include "sweep/cli/commands.hpp"
-#include "sweep/cli/run_drops.hpp"
+#include "sweep/cli/drops_so_far.hpp"
 #include "sweep/store/merge.hpp"
 #include "sweep/store/query.hpp"
 #include "sweep/store/schema.hpp"
@@ -134,7 +134,7 @@ struct StatusOptions {
 void run_status(const StatusOptions& o) {
   store::SqliteDb db = store::open_store_read_only(o.db);
   const std::string run = resolve_run(db, o.run);
-  const RunDrops drops = run_drops(db, run);
+  const DropsSoFar drops = drops_so_far(db, run);
   fmt::print(stderr, "run {} ({}): {} of {} drops{}\n", run, drops.status,
              drops.records.rows.size(), drops.planned,
              drops.from_checkpoint ? ", from its latest checkpoint" : "");

@@ -14,7 +14,7 @@ class SqliteDb;
 
 namespace sandpile::cli {
 
-struct RunDrops {
+struct DropsSoFar {
   std::string status;            // the run's status in the store
   std::int64_t planned = 0;      // drops the run makes in all (its grain count)
   bool from_checkpoint = false;  // false: the stored rows of a finished run
@@ -22,6 +22,6 @@ struct RunDrops {
 };
 
 // Throws std::runtime_error naming the file and the run when it has no drops yet.
-RunDrops run_drops(store::SqliteDb& db, const std::string& run_id);
+DropsSoFar drops_so_far(store::SqliteDb& db, const std::string& run_id);
 
 }  // namespace sandpile::cli

@@ -1,4 +1,4 @@
-#include "sweep/cli/run_drops.hpp"
+#include "sweep/cli/drops_so_far.hpp"
 
 #include <fmt/format.h>
 
@@ -24,8 +24,8 @@ void append(store::QueryResult& result, const DropRecord& record) {
 
 }  // namespace
 
-RunDrops run_drops(store::SqliteDb& db, const std::string& run_id) {
-  RunDrops out;
+DropsSoFar drops_so_far(store::SqliteDb& db, const std::string& run_id) {
+  DropsSoFar out;
   store::Statement run = db.prepare("SELECT status, grains FROM runs WHERE id = ?1");
   run.bind_all(std::string_view(run_id));
   if (!run.step()) throw std::runtime_error(fmt::format("{}: no run {}", db.path(), run_id));
