@@ -15,6 +15,7 @@ add_library(sandpile_analysis STATIC
   power_law_report.cpp
   replicates.cpp
   shape.cpp
+  two_sample.cpp
   trajectory_error.cpp
   waiting_times.cpp
   cli/analyze_command.cpp

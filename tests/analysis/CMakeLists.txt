@@ -14,6 +14,7 @@ sandpile_add_test(analysis_tests
     power_law_bootstrap_test.cpp
     power_law_fit_test.cpp
     shape_test.cpp
+    two_sample_test.cpp
     waiting_times_test.cpp
   LIBS sandpile_analysis
   LABELS analysis)
