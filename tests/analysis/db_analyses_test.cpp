@@ -1,10 +1,6 @@
 // The database analyses through the CLI, on a store built here with store::ResultStore: runs
 // with known parameters finished with synthetic drops whose slope follows Φ = 130·S + 5.
-#include <chrono>
 #include <cmath>
-#include <cstdio>
-#include <fstream>
-#include <iterator>
 #include <random>
 #include <string>
 #include <vector>
@@ -12,25 +8,25 @@
 #include <fmt/format.h>
 #include <gtest/gtest.h>
 
-#include "analysis/db/register_db_analyses.hpp"
 #include "analysis/discrete_power_law.hpp"
 #include "analysis/replicates.hpp"
 #include "analysis/shape.hpp"
+#include "db_cli.hpp"
 #include "sweep/store/query.hpp"
-#include "sweep/store/result_store.hpp"
 #include "sweep/store/schema.hpp"
 #include "temp_dir.hpp"
 
 namespace sandpile::analysis::db {
 namespace {
 
+using testing::bytes;
+using testing::number;
+using testing::Outcome;
+using testing::run;
+using testing::Synthetic;
+
 constexpr int drops_per_run = 64;
 constexpr double trend_per_drop = 0.05;  // deg per grain, in the one trending set
-
-struct Synthetic {
-  store::RunSpec spec;
-  std::vector<DropRecord> drops;
-};
 
 // Composite runs on both branches (3 seeds each), round-grain runs, and one set whose slope grows.
 std::vector<Synthetic> synthetic_runs() {
@@ -72,65 +68,7 @@ std::vector<Synthetic> synthetic_runs() {
 
 std::filesystem::path build_store(const std::filesystem::path& dir,
                                   const std::vector<Synthetic>& runs) {
-  const auto path = dir / "results.sqlite";
-  store::ResultStore store(path);
-  std::vector<store::RunSpec> specs;
-  for (const auto& r : runs) specs.push_back(r.spec);
-  store.register_study("synthetic", "# synthetic", specs);
-  while (auto claim = store.claim_next("synthetic", "test", std::chrono::seconds(60))) {
-    for (const auto& r : runs)
-      if (r.spec.id == claim->run_id)
-        store.finish_run({claim->run_id, "test", r.drops, {}, 1.0, "host", "test"});
-  }
-  return path;
-}
-
-struct Outcome {
-  std::string out, err;
-  bool threw = false;
-};
-
-std::string read_all(std::FILE* f) {
-  std::rewind(f);
-  std::string text;
-  char buffer[4096];
-  for (std::size_t n; (n = std::fread(buffer, 1, sizeof buffer, f)) > 0;) text.append(buffer, n);
-  return text;
-}
-
-Outcome run(std::vector<std::string> args) {
-  std::FILE* out = std::tmpfile();
-  std::FILE* err = std::tmpfile();
-  CLI::App app("sandpile");
-  register_analyze_with_database(app, {out, err});
-  args.insert(args.begin(), {"sandpile", "analyze"});
-  std::vector<const char*> argv;
-  for (const auto& a : args) argv.push_back(a.c_str());
-  Outcome r;
-  try {
-    app.parse(static_cast<int>(argv.size()), argv.data());
-  } catch (const CLI::Error&) {
-    r.threw = true;
-  }
-  r.out = read_all(out), r.err = read_all(err);
-  std::fclose(out), std::fclose(err);
-  return r;
-}
-
-double number(const std::filesystem::path& db, const std::string& sql) {
-  store::SqliteDb c = store::open_store_read_only(db);
-  const auto result = store::run_query(c, sql);
-  EXPECT_EQ(result.rows.size(), 1u) << sql;
-  const auto& v = result.rows.at(0).at(0);
-  if (const auto* d = std::get_if<double>(&v)) return *d;
-  if (const auto* i = std::get_if<std::int64_t>(&v)) return static_cast<double>(*i);
-  ADD_FAILURE() << sql << " is not a number";
-  return std::nan("");
-}
-
-std::string bytes(const std::filesystem::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+  return testing::build_store(dir / "results.sqlite", "synthetic", runs);
 }
 
 // Every table but `analyses`, as values: what the analyses must leave alone.
@@ -146,9 +84,8 @@ std::vector<store::QueryResult> other_tables(const std::filesystem::path& db) {
 class DbAnalyses : public ::testing::Test {
  protected:
   DbAnalyses() : runs_(synthetic_runs()), db_(build_store(dir_.path(), runs_)) {}
-  std::string analysis(const std::string& name, const std::string& path) {
-    return fmt::format("SELECT json_extract(result_json, '{}') FROM analyses WHERE analysis = '{}'",
-                       path, name);
+  static std::string analysis(const std::string& name, const std::string& path) {
+    return testing::stored(name, path);
   }
   testing::TempDir dir_;
   std::vector<Synthetic> runs_;
