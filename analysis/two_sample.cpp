@@ -23,8 +23,7 @@ MeanDifference welch_difference(std::span<const double> a, std::span<const doubl
     d.p_value = d.difference == 0 ? 1.0 : 0.0;
     return d;
   }
-  d.dof = (va + vb) * (va + vb) /
-          (va * va / double(a.size() - 1) + vb * vb / double(b.size() - 1));
+  d.dof = (va + vb) * (va + vb) / (va * va / double(a.size() - 1) + vb * vb / double(b.size() - 1));
   d.p_value = 2 * gsl_cdf_tdist_Q(std::abs(d.difference) / d.error, d.dof);
   return d;
 }
