@@ -13,6 +13,8 @@ add_library(sandpile_analysis_db STATIC
   results_reader.cpp
   shape_command.cpp
   shape_fit.cpp
+  sleeping_command.cpp
+  sleeping_comparison.cpp
   slope_command.cpp
   slope_ensemble.cpp
   slope_statistics.cpp

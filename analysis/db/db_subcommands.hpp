@@ -10,6 +10,7 @@ void register_slope_command(CLI::App& analyze, AnalyzeIo io);
 void register_shape_command(CLI::App& analyze, AnalyzeIo io);
 void register_mass_command(CLI::App& analyze, AnalyzeIo io);
 void register_accuracy_command(CLI::App& analyze, AnalyzeIo io);
+void register_sleeping_command(CLI::App& analyze, AnalyzeIo io);
 
 // The store-backed source of `analyze avalanches RESULTS.sqlite`.
 AnalysisDatabase avalanche_database();

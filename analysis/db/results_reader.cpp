@@ -18,7 +18,12 @@ namespace {
 // A study's runs carry the seed as scene.seed; hand-made stores may put it at the top level.
 constexpr std::string_view run_columns =
     "r.id, json_remove(r.params_json, '$.scene.seed', '$.seed'), r.seed, r.model, r.l_over_r, "
-    "r.grains, r.spread, r.platform_length_m, r.status";
+    "r.grains, r.spread, r.platform_length_m, r.status, "
+    "EXISTS (SELECT 1 FROM json_each(r.params_json, '$.scene.effects') e "
+    "WHERE e.value = 'sleeping'), "
+    "json_remove(r.params_json, '$.scene.seed', '$.seed', '$.scene.effects', '$.sleep') || "
+    "(SELECT json_group_array(e.value) FROM json_each(r.params_json, '$.scene.effects') e "
+    "WHERE e.value != 'sleeping')";
 
 RunRow read_run(const store::Statement& s) {
   RunRow row;
@@ -30,6 +35,8 @@ RunRow read_run(const store::Statement& s) {
   row.grains = s.column_int(5);
   row.spread = s.column_double(6);
   if (!s.column_is_null(7)) row.platform_length_m = s.column_double(7);
+  row.sleeping = s.column_int(9) != 0;
+  row.without_sleeping = s.column_text(10);
   return row;
 }
 

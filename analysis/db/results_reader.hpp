@@ -24,6 +24,10 @@ struct RunRow {
   std::int64_t grains = 0;
   double spread = 0;
   std::optional<double> platform_length_m;  // none: unbounded platform
+  bool sleeping = false;                    // "sleeping" is among its scene.effects
+  // group_json without the sleeping effect and the [sleep] thresholds, then the other effects:
+  // what a pile grown without sleeping must share with this one to be its reference.
+  std::string without_sleeping;
 };
 
 // Empty study and empty run_ids: every done run in the file. Run ids may be given by a unique

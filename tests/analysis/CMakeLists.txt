@@ -27,6 +27,7 @@ if(TARGET sandpile_analysis_db)
       accuracy_test.cpp
       db_analyses_test.cpp
       db_end_to_end_test.cpp
+      sleeping_comparison_test.cpp
       db_statistics_test.cpp
     LIBS sandpile_analysis_db
     LABELS analysis)

@@ -1,0 +1,232 @@
+// `sandpile analyze sleeping RESULTS.sqlite [--reference OTHER.sqlite]`: piles grown with
+// sleeping against the same piles without it (issue 6). Each set with sleeping is compared with
+// the set without sleeping that shares all its other parameters, pile by pile and over seeds,
+// and the table says which observables agree within the seed-to-seed spread.
+#include <cmath>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <fmt/format.h>
+
+#include "analysis/cli/analyze_subcommands.hpp"
+#include "analysis/db/db_command.hpp"
+#include "analysis/db/db_subcommands.hpp"
+#include "analysis/db/json_object.hpp"
+#include "analysis/db/sleeping_comparison.hpp"
+
+namespace sandpile::analysis::db {
+namespace {
+
+constexpr double agreement_level = 0.05;  // p below this: the difference exceeds the spread
+
+struct SleepingOptions {
+  DatabaseOptions db;
+  std::string reference;
+  std::string reference_study;
+  double transient = 0.5;
+  std::int64_t tail = 0;
+};
+
+std::string difference_json(const std::optional<MeanDifference>& d) {
+  if (!d) return "null";
+  return JsonObject()
+      .number("difference", d->difference)
+      .number("error", d->error)
+      .number("dof", d->dof)
+      .number("p_value", d->p_value)
+      .str();
+}
+
+std::string set_json(const PileSet& set, std::size_t k) {
+  std::vector<std::string> piles;
+  for (const auto& p : set.piles)
+    piles.push_back(JsonObject()
+                        .text("id", p.run.id)
+                        .integer("seed", p.run.seed)
+                        .count("drops", p.drops)
+                        .number("phi_deg", p.phi_deg)
+                        .number("phi_fit_deg", p.phi_fit_deg)
+                        .number("mean_avalanche_size", p.mean_size)
+                        .integer("largest_avalanche", p.largest)
+                        .count("tail_drops", p.tail)
+                        .count("unsettled_drops", p.unsettled)
+                        .number("wall_s", p.wall_s)
+                        .str());
+  return JsonObject()
+      .count("set", k)
+      .raw("params", set.first().group_json)
+      .boolean("sleeping", set.sleeping)
+      .integer("tail_size", set.tail_size)
+      .raw("piles", json_array(piles))
+      .str();
+}
+
+std::string result_json(const SleepingComparison& c) {
+  std::vector<std::string> sets, comparisons;
+  for (std::size_t k = 0; k < c.sets.size(); ++k) sets.push_back(set_json(c.sets[k], k));
+  for (const auto& s : c.comparisons)
+    comparisons.push_back(JsonObject()
+                              .count("set", s.set)
+                              .count("reference", s.reference)
+                              .raw("phi_deg", difference_json(s.phi))
+                              .raw("phi_fit_deg", difference_json(s.phi_fit))
+                              .raw("mean_avalanche_size", difference_json(s.mean_size))
+                              .number("tail_p_value", s.tail_p_value)
+                              .number("ks_statistic", s.sizes.statistic)
+                              .number("ks_p_value", s.sizes.p_value)
+                              .number("speed_up", s.speed_up)
+                              .str());
+  return JsonObject()
+      .number("transient_fraction", c.transient_fraction)
+      .raw("sets", json_array(sets))
+      .raw("comparisons", json_array(comparisons))
+      .str();
+}
+
+void print_set(std::FILE* out, const PileSet& set, std::size_t k) {
+  const RunRow& first = set.first();
+  fmt::print(out, "\nset {}: {}, {} L/r = {:g}, {} grains, {} piles\n  {}\n", k,
+             set.sleeping ? "sleeping" : "no sleeping", first.model, first.l_over_r, first.grains,
+             set.piles.size(), first.group_json);
+  fmt::print(out, "  {:<12} {:>5} {:>6} {:>8} {:>8} {:>9} {:>8} {:>8} {:>10} {:>10}\n", "run",
+             "seed", "drops", "Φ [deg]", "Φ fit", "mean N_A", "largest",
+             fmt::format("N_A≥{}", set.tail_size), "unsettled", "wall [s]");
+  for (const auto& p : set.piles)
+    fmt::print(out,
+               "  {:<12} {:>5} {:>6} {:>8.2f} {:>8.2f} {:>9.2f} {:>8} {:>8} {:>10} {:>10.0f}\n",
+               p.run.id.substr(0, 12), p.run.seed, p.drops, p.phi_deg, p.phi_fit_deg, p.mean_size,
+               p.largest, p.tail, p.unsettled, p.wall_s);
+}
+
+std::string agreement(const std::optional<MeanDifference>& d) {
+  if (!d) return "needs two piles a side";
+  return d->p_value < agreement_level ? "differs" : "agrees";
+}
+
+void print_difference(std::FILE* out, std::string_view what, const std::optional<MeanDifference>& d,
+                      std::string_view unit) {
+  if (!d) {
+    fmt::print(out, "  {:<12} -  ({})\n", what, agreement(d));
+    return;
+  }
+  fmt::print(out, "  {:<12} {:+.2f} ± {:.2f}{}  Welch p = {:.2g} on {:.1f} dof: {}\n", what,
+             d->difference, d->error, unit, d->p_value, d->dof, agreement(d));
+}
+
+void print_comparison(std::FILE* out, const SleepingComparison& c, const SetComparison& s) {
+  const PileSet& set = c.sets[s.set];
+  const PileSet& ref = c.sets[s.reference];
+  fmt::print(out, "\nset {} (sleeping) against set {} (no sleeping), over seeds:\n", s.set,
+             s.reference);
+  print_difference(out, "Φ", s.phi, "°");
+  print_difference(out, "Φ fit", s.phi_fit, "°");
+  print_difference(out, "mean N_A", s.mean_size, "");
+  const auto share = [](const PileSet& p) {
+    return 100.0 * double(p.total(&PileSummary::tail)) / double(p.drops());
+  };
+  fmt::print(out,
+             "  N_A ≥ {:<5} {} of {} drops ({:.1f} %) against {} of {} ({:.1f} %), exact p = "
+             "{:.2g}: {}\n",
+             set.tail_size, set.total(&PileSummary::tail), set.drops(), share(set),
+             ref.total(&PileSummary::tail), ref.drops(), share(ref), s.tail_p_value,
+             s.tail_p_value < agreement_level ? "differs" : "agrees");
+  fmt::print(out,
+             "  N_A sizes    KS D = {:.3f}, p = {:.2g} over the pooled drops (ties make it "
+             "conservative): {}\n",
+             s.sizes.statistic, s.sizes.p_value,
+             s.sizes.p_value < agreement_level ? "differs" : "agrees");
+  fmt::print(out, "  unsettled    {} of {} drops against {} of {}\n",
+             set.total(&PileSummary::unsettled), set.drops(), ref.total(&PileSummary::unsettled),
+             ref.drops());
+  fmt::print(out,
+             "  wall time    {:.1f}× faster per pile (as comparable as the loads the runs had)\n",
+             s.speed_up);
+}
+
+PlotSpec size_plot(const SleepingComparison& c, const std::string& caption) {
+  PlotSpec spec;
+  spec.title = "Avalanche sizes with and without sleeping";
+  spec.x_label = "avalanche size N_A";
+  spec.y_label = "fraction of drops with N_A ≥ x";
+  spec.caption = caption;
+  spec.log_x = spec.log_y = true;
+  for (std::size_t k = 0; k < c.sets.size(); ++k) {
+    std::vector<std::int64_t> sizes;
+    for (const auto& p : c.sets[k].piles) sizes.insert(sizes.end(), p.sizes.begin(), p.sizes.end());
+    std::sort(sizes.begin(), sizes.end());
+    PointSeries points;
+    points.title = fmt::format("set {} ({})", k, c.sets[k].sleeping ? "sleeping" : "no sleeping");
+    for (std::size_t i = 0; i < sizes.size(); ++i) {
+      if (sizes[i] < 1 || (i > 0 && sizes[i] == sizes[i - 1])) continue;
+      points.x.push_back(double(sizes[i]));
+      points.y.push_back(double(sizes.size() - i) / double(sizes.size()));
+    }
+    spec.points.push_back(std::move(points));
+  }
+  return spec;
+}
+
+void run(const SleepingOptions& o, const AnalyzeIo& io) {
+  Selection selection = open_selection(o.db, io, "sleeping");
+  std::vector<SourceRuns> sources{{&selection.reader, selection.runs}};
+  std::optional<Selection> reference;
+  if (!o.reference.empty()) {
+    DatabaseOptions ref = o.db;
+    ref.database = o.reference, ref.study = o.reference_study, ref.runs.clear();
+    reference.emplace(open_selection(ref, io, "sleeping"));
+    sources.push_back({&reference->reader, reference->runs});
+  }
+  auto comparison = compare_sleeping(sources, o.transient, o.tail);
+  if (!comparison) cli::fail(io, "sleeping", comparison.error());
+  std::vector<std::string> reference_ids =
+      reference ? reference->run_ids() : std::vector<std::string>{};
+  const AnalysisIdentity identity{"sleeping",
+                                  JsonObject()
+                                      .number("transient", o.transient)
+                                      .integer("tail", o.tail)
+                                      .raw("reference_runs", json_string_array(reference_ids))
+                                      .str(),
+                                  selection.run_ids()};
+  if (!o.db.json) {
+    fmt::print(io.out,
+               "Sleeping against no sleeping: {}{}; Φ over the last {:.0f} % of the drops\n",
+               o.db.database, o.reference.empty() ? "" : fmt::format(" and {}", o.reference),
+               100 * (1 - o.transient));
+    for (std::size_t k = 0; k < comparison->sets.size(); ++k)
+      print_set(io.out, comparison->sets[k], k);
+    for (const auto& s : comparison->comparisons) print_comparison(io.out, *comparison, s);
+  }
+  store_and_report(o.db, io, identity, result_json(*comparison));
+  if (!o.db.no_plot)
+    write_plot_or_fail(size_plot(*comparison, describe_source(o.db.database, identity.run_ids)),
+                       plot_prefix(o.db, "sleeping"), io, "sleeping", o.db.json);
+}
+
+}  // namespace
+
+void register_sleeping_command(CLI::App& analyze, AnalyzeIo io) {
+  auto options = std::make_shared<SleepingOptions>();
+  CLI::App* sub = analyze.add_subcommand(
+      "sleeping",
+      "Piles grown with sleeping against the same piles without: Φ, avalanche sizes, "
+      "cost, within the seed-to-seed spread");
+  add_database_options(*sub, options->db);
+  auto* reference = sub->add_option(
+      "--reference", options->reference,
+      "Another result database whose done runs without sleeping may serve as references");
+  reference->check(CLI::ExistingFile);
+  sub->add_option("--reference-study", options->reference_study,
+                  "Only the done runs of this study in --reference")
+      ->needs(reference);
+  sub->add_option("--transient", options->transient,
+                  "Fraction of each pile's drops left out before the mean Φ")
+      ->capture_default_str()
+      ->check(CLI::Range(0.0, 0.999));
+  sub->add_option("--tail", options->tail,
+                  "Smallest N_A counted as a large avalanche (default: a tenth of the grains)")
+      ->check(CLI::PositiveNumber);
+  sub->callback([options, io] { run(*options, io); });
+}
+
+}  // namespace sandpile::analysis::db
