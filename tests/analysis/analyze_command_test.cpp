@@ -3,6 +3,7 @@
 
 #include <cstdio>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <fmt/format.h>
@@ -10,42 +11,16 @@
 
 #include "analysis/discrete_power_law.hpp"
 #include "analysis/replicates.hpp"
+#include "analyze_cli.hpp"
 #include "temp_dir.hpp"
 
 namespace sandpile::analysis {
 namespace {
 
-// Runs `prog analyze args...` and returns what it printed to out and err, and whether parse threw.
-struct Outcome {
-  std::string out, err;
-  bool threw = false;
-};
-
-std::string read_all(std::FILE* f) {
-  std::rewind(f);
-  std::string text;
-  char buffer[4096];
-  for (std::size_t n; (n = std::fread(buffer, 1, sizeof buffer, f)) > 0;) text.append(buffer, n);
-  return text;
-}
+using testing::Outcome;
 
 Outcome run(std::vector<std::string> args) {
-  std::FILE* out = std::tmpfile();
-  std::FILE* err = std::tmpfile();
-  CLI::App app("sandpile");
-  register_analyze_command(app, {out, err});
-  args.insert(args.begin(), {"sandpile", "analyze"});
-  std::vector<const char*> argv;
-  for (const auto& a : args) argv.push_back(a.c_str());
-  Outcome r;
-  try {
-    app.parse(static_cast<int>(argv.size()), argv.data());
-  } catch (const CLI::Error&) {
-    r.threw = true;
-  }
-  r.out = read_all(out), r.err = read_all(err);
-  std::fclose(out), std::fclose(err);
-  return r;
+  return testing::run_analyze(register_analyze_command, std::move(args));
 }
 
 std::filesystem::path sample_file(const std::filesystem::path& dir) {

@@ -1,21 +1,22 @@
 // What the tests of the database analyses share: a store of finished synthetic runs built with
-// store::ResultStore, `sandpile analyze ...` run in-process with its output captured, and single
-// numbers read back from the store.
+// store::ResultStore, `sandpile analyze ...` with the database analyses (analyze_cli.hpp), and
+// single numbers read back from the store.
 #pragma once
 
 #include <chrono>
 #include <cmath>
-#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
 #include <string>
+#include <utility>
 #include <variant>
 #include <vector>
 
 #include <gtest/gtest.h>
 
 #include "analysis/db/register_db_analyses.hpp"
+#include "analyze_cli.hpp"
 #include "engine/measure/drop_record.hpp"
 #include "sweep/store/query.hpp"
 #include "sweep/store/result_store.hpp"
@@ -44,37 +45,9 @@ inline std::filesystem::path build_store(const std::filesystem::path& path,
   return path;
 }
 
-struct Outcome {
-  std::string out, err;
-  bool threw = false;
-};
-
-inline std::string read_all(std::FILE* f) {
-  std::rewind(f);
-  std::string text;
-  char buffer[4096];
-  for (std::size_t n; (n = std::fread(buffer, 1, sizeof buffer, f)) > 0;) text.append(buffer, n);
-  return text;
-}
-
-// `sandpile analyze args...`
+// `sandpile analyze args...` with the database analyses.
 inline Outcome run(std::vector<std::string> args) {
-  std::FILE* out = std::tmpfile();
-  std::FILE* err = std::tmpfile();
-  CLI::App app("sandpile");
-  db::register_analyze_with_database(app, {out, err});
-  args.insert(args.begin(), {"sandpile", "analyze"});
-  std::vector<const char*> argv;
-  for (const auto& a : args) argv.push_back(a.c_str());
-  Outcome r;
-  try {
-    app.parse(static_cast<int>(argv.size()), argv.data());
-  } catch (const CLI::Error&) {
-    r.threw = true;
-  }
-  r.out = read_all(out), r.err = read_all(err);
-  std::fclose(out), std::fclose(err);
-  return r;
+  return run_analyze(db::register_analyze_with_database, std::move(args));
 }
 
 // The one value of a one-row, one-column query.

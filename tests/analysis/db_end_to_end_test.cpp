@@ -1,16 +1,16 @@
 // A real small study, run by `sandpile run` and analysed: the analyses read what the scheduler
 // writes (params_json with scene.seed, real drop columns), not only the synthetic store.
-#include <cstdio>
 #include <cstdlib>
 #include <fstream>
 #include <iterator>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <fmt/format.h>
 #include <gtest/gtest.h>
 
-#include "analysis/db/register_db_analyses.hpp"
+#include "db_cli.hpp"
 #include "sweep/store/query.hpp"
 #include "sweep/store/schema.hpp"
 #include "temp_dir.hpp"
@@ -18,50 +18,42 @@
 namespace sandpile::analysis::db {
 namespace {
 
-bool analyse(std::vector<std::string> args, std::string& err_text) {
-  std::FILE* out = std::tmpfile();
-  std::FILE* err = std::tmpfile();
-  CLI::App app("sandpile");
-  register_analyze_with_database(app, {out, err});
-  args.insert(args.begin(), {"sandpile", "analyze"});
-  std::vector<const char*> argv;
-  for (const auto& a : args) argv.push_back(a.c_str());
-  bool ok = true;
-  try {
-    app.parse(static_cast<int>(argv.size()), argv.data());
-  } catch (const CLI::Error&) {
-    ok = false;
+// The study file with its text replacements applied, written into dir.
+std::filesystem::path tiny_study(const std::filesystem::path& dir, const std::string& name,
+                                 const std::vector<std::pair<std::string, std::string>>& edits) {
+  std::ifstream in(std::string(SANDPILE_SOURCE_DIR "/studies/") + name);
+  std::string study((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  for (const auto& [from, to] : edits) {
+    const auto at = study.find(from);
+    EXPECT_NE(at, std::string::npos) << name << " has no '" << from << "'";
+    if (at != std::string::npos) study.replace(at, from.size(), to);
   }
-  std::rewind(err);
-  char buffer[4096];
-  for (std::size_t n; (n = std::fread(buffer, 1, sizeof buffer, err)) > 0;)
-    err_text.append(buffer, n);
-  std::fclose(out), std::fclose(err);
-  return ok;
+  const auto toml = dir / "tiny.toml";
+  std::ofstream(toml) << study;
+  return toml;
+}
+
+void run_study(const std::filesystem::path& toml, const std::filesystem::path& db) {
+  const std::string command = fmt::format("'{}' run '{}' --db '{}' --threads 2 -q", SANDPILE_BINARY,
+                                          toml.string(), db.string());
+  ASSERT_EQ(std::system(command.c_str()), 0) << command;
 }
 
 TEST(DbEndToEnd, AnalysesReadARealSmallStudy) {
   testing::TempDir dir;
   // shape_small with 8 grains per pile instead of 20: two shapes, three seeds, seconds to run.
-  std::ifstream in(SANDPILE_SOURCE_DIR "/studies/examples/shape_small.toml");
-  std::string study((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  ASSERT_NE(study.find("grains = 20"), std::string::npos);
-  study.replace(study.find("grains = 20"), 11, "grains = 8");
-  study.replace(study.find("snapshots = [20]"), 16, "snapshots = [8]");
-  const auto toml = dir.path() / "tiny.toml";
-  std::ofstream(toml) << study;
+  const auto toml =
+      tiny_study(dir.path(), "examples/shape_small.toml",
+                 {{"grains = 20", "grains = 8"}, {"snapshots = [20]", "snapshots = [8]"}});
   const auto db = dir.path() / "tiny.sqlite";
-  const std::string command = fmt::format("'{}' run '{}' --db '{}' --threads 2 -q", SANDPILE_BINARY,
-                                          toml.string(), db.string());
-  ASSERT_EQ(std::system(command.c_str()), 0) << command;
-
+  run_study(toml, db);
   for (const std::vector<std::string>& args :
        {std::vector<std::string>{"slope", db.string()},
         {"shape", db.string(), "--study", "shape_small"},
         {"mass", db.string()},
         {"avalanches", db.string(), "--bootstrap", "0", "--xmin", "1"}}) {
-    std::string err;
-    EXPECT_TRUE(analyse(args, err)) << args[0] << ": " << err;
+    const testing::Outcome r = testing::run(args);
+    EXPECT_FALSE(r.threw) << args[0] << ": " << r.err;
   }
   for (const char* name : {"tiny-slope.png", "tiny-slope.svg", "tiny-shape.png", "tiny-mass.png",
                            "tiny-mass-lost.svg", "tiny-avalanches-size.png"})
@@ -75,6 +67,26 @@ TEST(DbEndToEnd, AnalysesReadARealSmallStudy) {
       "SELECT json_array_length(result_json, '$.estimators.slope_deg.sets') FROM analyses "
       "WHERE analysis = 'slope'");
   EXPECT_EQ(std::get<std::int64_t>(sets.rows.at(0).at(0)), 2);
+}
+
+TEST(DbEndToEnd, SleepingPairsTheArmsOfARealComparisonStudy) {
+  testing::TempDir dir;
+  // compare.toml with 8 grains and two seeds: the sleeping effect is swept in scene.effects.
+  const auto toml = tiny_study(dir.path(), "sleeping/compare.toml",
+                               {{"grains = 300", "grains = 8"}, {"count = 5", "count = 2"}});
+  const auto db = dir.path() / "tiny.sqlite";
+  run_study(toml, db);
+  const testing::Outcome r =
+      testing::run({"sleeping", db.string(), "--study", "sleeping_compare", "--no-plot"});
+  ASSERT_FALSE(r.threw) << r.err;
+  EXPECT_NE(r.out.find("set 1 (sleeping) against set 0 (no sleeping)"), std::string::npos) << r.out;
+  EXPECT_EQ(testing::number(db,
+                            "SELECT json_array_length(result_json, '$.comparisons') FROM "
+                            "analyses WHERE analysis = 'sleeping'"),
+            1);
+  EXPECT_EQ(testing::number(db, testing::stored("sleeping", "$.sets[0].sleeping")), 0);
+  EXPECT_EQ(testing::number(db, testing::stored("sleeping", "$.sets[1].sleeping")), 1);
+  EXPECT_EQ(testing::number(db, testing::stored("sleeping", "$.sets[1].piles[1].drops")), 8);
 }
 
 }  // namespace
