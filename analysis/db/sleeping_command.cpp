@@ -100,7 +100,7 @@ void print_set(std::FILE* out, const PileSet& set, std::size_t k) {
 }
 
 std::string agreement(const std::optional<MeanDifference>& d) {
-  if (!d) return "needs two piles a side";
+  if (!d) return "needs two piles a side, each with a finite mean";
   return d->p_value < agreement_level ? "differs" : "agrees";
 }
 

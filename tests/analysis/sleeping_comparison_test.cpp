@@ -150,6 +150,19 @@ TEST_F(SleepingAnalysis, TakesItsReferenceFromAnotherDatabaseAndLeavesThatAlone)
   EXPECT_NE(no_study.err.find("study 'nope' has no done runs"), std::string::npos) << no_study.err;
 }
 
+TEST_F(SleepingAnalysis, OneReferencePileStillGivesThePooledTestsButNoSpread) {
+  const auto db =
+      testing::build_store(dir_.path() / "one.sqlite", "cmp", concat({reference_.front()}, lossy_));
+  const Outcome r = run({"sleeping", db.string(), "--study", "cmp", "--no-plot"});
+  ASSERT_FALSE(r.threw) << r.err;
+  EXPECT_NE(r.out.find("needs two piles a side"), std::string::npos) << r.out;
+  EXPECT_EQ(number(db,
+                   "SELECT json_type(result_json, '$.comparisons[0].phi_deg') = 'null' FROM "
+                   "analyses WHERE analysis = 'sleeping'"),
+            1);
+  EXPECT_LT(number(db, stored("sleeping", "$.comparisons[0].ks_p_value")), 0.05);
+}
+
 TEST_F(SleepingAnalysis, RefusesASelectionWithoutSleeping) {
   const auto db = testing::build_store(dir_.path() / "refs.sqlite", "refs", reference_);
   const Outcome r = run({"sleeping", db.string(), "--no-plot"});
