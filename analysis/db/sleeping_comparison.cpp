@@ -108,8 +108,11 @@ Result<SleepingComparison> compare_sleeping(const std::vector<SourceRuns>& sourc
   std::vector<std::string> seen, set_keys;
   for (const auto& source : sources) {
     for (const auto& row : source.runs) {
-      if (std::find(seen.begin(), seen.end(), row.id) != seen.end()) continue;
-      seen.push_back(row.id);
+      // A pile is its parameters and seed: the same pile under another run id (another model
+      // version, another database) is one pile, not two.
+      const std::string pile_key = fmt::format("{}#{}", row.group_json, row.seed);
+      if (std::find(seen.begin(), seen.end(), pile_key) != seen.end()) continue;
+      seen.push_back(pile_key);
       auto pile = summarise(*source.reader, row, transient_fraction);
       if (!pile) return pile.error();
       const auto k = static_cast<std::size_t>(

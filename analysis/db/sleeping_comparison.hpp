@@ -58,7 +58,8 @@ struct SleepingComparison {
 
 // tail_size 0: a tenth of each set's grain count. The runs may come from several readers (the
 // piles without sleeping do not depend on the model version of the sleeping ones, and are
-// expensive, so they may sit in another database); a run id given twice counts once. An error
+// expensive, so they may sit in another database). Runs with the same parameters and seed are
+// one pile, whatever their ids; the first source's counts. An error
 // says which set has no reference, or that no set has sleeping.
 struct SourceRuns {
   ResultsReader* reader;

@@ -144,6 +144,18 @@ TEST_F(SleepingAnalysis, TakesItsReferenceFromAnotherDatabaseAndLeavesThatAlone)
               number(together, stored("sleeping", path)))
         << path;
 
+  // The same piles under other run ids (another model version) are not counted twice.
+  std::vector<Synthetic> renamed = reference_;
+  for (auto& r : renamed) r.spec.id = "v7" + r.spec.id;
+  const auto again = testing::build_store(dir_.path() / "again.sqlite", "refs", renamed);
+  ASSERT_FALSE(run({"sleeping", together.string(), "--study", "cmp", "--reference", again.string(),
+                    "--no-plot"})
+                   .threw);
+  EXPECT_EQ(number(together,
+                   "SELECT json_array_length(result_json, '$.sets[0].piles') FROM "
+                   "analyses WHERE analysis = 'sleeping' AND options_json LIKE '%v7%'"),
+            piles);
+
   const Outcome no_study = run({"sleeping", sleeping.string(), "--reference", refs.string(),
                                 "--reference-study", "nope", "--no-plot"});
   EXPECT_TRUE(no_study.threw);
