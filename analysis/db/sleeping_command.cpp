@@ -99,9 +99,12 @@ void print_set(std::FILE* out, const PileSet& set, std::size_t k) {
                p.largest, p.tail, p.unsettled, p.wall_s);
 }
 
+const char* verdict(double p_value) {
+  return p_value < agreement_level ? "differs" : "agrees";
+}
+
 std::string agreement(const std::optional<MeanDifference>& d) {
-  if (!d) return "needs two piles a side, each with a finite mean";
-  return d->p_value < agreement_level ? "differs" : "agrees";
+  return d ? verdict(d->p_value) : "needs two piles a side, each with a finite mean";
 }
 
 void print_difference(std::FILE* out, std::string_view what, const std::optional<MeanDifference>& d,
@@ -130,12 +133,11 @@ void print_comparison(std::FILE* out, const SleepingComparison& c, const SetComp
              "{:.2g}: {}\n",
              set.tail_size, set.total(&PileSummary::tail), set.drops(), share(set),
              ref.total(&PileSummary::tail), ref.drops(), share(ref), s.tail_p_value,
-             s.tail_p_value < agreement_level ? "differs" : "agrees");
+             verdict(s.tail_p_value));
   fmt::print(out,
              "  N_A sizes    KS D = {:.3f}, p = {:.2g} over the pooled drops (ties make it "
              "conservative): {}\n",
-             s.sizes.statistic, s.sizes.p_value,
-             s.sizes.p_value < agreement_level ? "differs" : "agrees");
+             s.sizes.statistic, s.sizes.p_value, verdict(s.sizes.p_value));
   fmt::print(out, "  unsettled    {} of {} drops against {} of {}\n",
              set.total(&PileSummary::unsettled), set.drops(), ref.total(&PileSummary::unsettled),
              ref.drops());

@@ -2,7 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
 #include <numeric>
+#include <set>
 
 #include <fmt/format.h>
 
@@ -11,7 +13,8 @@
 namespace sandpile::analysis::db {
 namespace {
 
-Result<PileSummary> summarise(ResultsReader& reader, const RunRow& row, double transient) {
+Result<PileSummary> summarise(ResultsReader& reader, const RunRow& row, double transient,
+                              std::int64_t tail_size) {
   PileSummary p;
   p.run = row;
   std::vector<double> drop, phi, phi_fit, wall;
@@ -35,6 +38,8 @@ Result<PileSummary> summarise(ResultsReader& reader, const RunRow& row, double t
   p.sizes = std::move(*sizes);
   p.mean_size = std::accumulate(p.sizes.begin(), p.sizes.end(), 0.0) / double(p.drops);
   p.largest = *std::max_element(p.sizes.begin(), p.sizes.end());
+  p.tail = static_cast<std::size_t>(std::count_if(p.sizes.begin(), p.sizes.end(),
+                                                  [&](std::int64_t n) { return n >= tail_size; }));
   p.unsettled = static_cast<std::size_t>(std::count(settled->begin(), settled->end(), 0));
   p.wall_s = std::accumulate(wall.begin(), wall.end(), 0.0);
   return p;
@@ -105,31 +110,28 @@ Result<SleepingComparison> compare_sleeping(const std::vector<SourceRuns>& sourc
                                             double transient_fraction, std::int64_t tail_size) {
   SleepingComparison c;
   c.transient_fraction = transient_fraction;
-  std::vector<std::string> seen, set_keys;
-  for (const auto& source : sources) {
-    for (const auto& row : source.runs) {
-      // A pile is its parameters and seed: the same pile under another run id (another model
-      // version, another database) is one pile, not two.
-      const std::string pile_key = fmt::format("{}#{}", row.group_json, row.seed);
-      if (std::find(seen.begin(), seen.end(), pile_key) != seen.end()) continue;
-      seen.push_back(pile_key);
-      auto pile = summarise(*source.reader, row, transient_fraction);
-      if (!pile) return pile.error();
-      const auto k = static_cast<std::size_t>(
-          std::find(set_keys.begin(), set_keys.end(), row.group_json) - set_keys.begin());
-      if (k == set_keys.size()) {
-        set_keys.push_back(row.group_json);
-        PileSet set;
-        set.sleeping = row.sleeping;
-        set.tail_size = tail_size > 0 ? tail_size : std::max<std::int64_t>(1, row.grains / 10);
-        c.sets.push_back(std::move(set));
+  // A pile is its parameters and seed: the same pile under another run id (another model
+  // version, another database) is one pile, not two.
+  std::vector<RunRow> rows;
+  std::map<std::string, ResultsReader*> reader_of;  // by run id
+  std::set<std::string> piles;
+  for (const auto& source : sources)
+    for (const auto& row : source.runs)
+      if (piles.insert(fmt::format("{}#{}", row.group_json, row.seed)).second) {
+        rows.push_back(row);
+        reader_of[row.id] = source.reader;
       }
-      PileSet& set = c.sets[k];
-      pile->tail = static_cast<std::size_t>(
-          std::count_if(pile->sizes.begin(), pile->sizes.end(),
-                        [&](std::int64_t n) { return n >= set.tail_size; }));
+  for (const auto& group : group_by_parameters(rows)) {
+    PileSet set;
+    set.sleeping = group.front().sleeping;
+    set.tail_size =
+        tail_size > 0 ? tail_size : std::max<std::int64_t>(1, group.front().grains / 10);
+    for (const auto& row : group) {
+      auto pile = summarise(*reader_of.at(row.id), row, transient_fraction, set.tail_size);
+      if (!pile) return pile.error();
       set.piles.push_back(std::move(*pile));
     }
+    c.sets.push_back(std::move(set));
   }
   for (std::size_t k = 0; k < c.sets.size(); ++k) {
     if (!c.sets[k].sleeping) continue;

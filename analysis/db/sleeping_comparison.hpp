@@ -30,6 +30,7 @@ struct PileSummary {
   double wall_s = 0;          // Σ of the drops' wall times
 };
 
+// The piles of one parameter set (group_by_parameters), in order of appearance.
 struct PileSet {
   std::vector<PileSummary> piles;
   bool sleeping = false;
@@ -40,8 +41,8 @@ struct PileSet {
   std::size_t drops() const;
 };
 
-// One set with sleeping against the set without it that has the same model, L/r, grain count,
-// size spread and platform. The mean differences need two piles on each side.
+// One set with sleeping against the set without it whose parameters are otherwise the same
+// (RunRow::without_sleeping). The mean differences need two piles on each side.
 struct SetComparison {
   std::size_t set = 0, reference = 0;  // indices into SleepingComparison::sets
   std::optional<MeanDifference> phi, phi_fit, mean_size;
@@ -59,8 +60,8 @@ struct SleepingComparison {
 // tail_size 0: a tenth of each set's grain count. The runs may come from several readers (the
 // piles without sleeping do not depend on the model version of the sleeping ones, and are
 // expensive, so they may sit in another database). Runs with the same parameters and seed are
-// one pile, whatever their ids; the first source's counts. An error
-// says which set has no reference, or that no set has sleeping.
+// one pile, whatever their ids; the first source's counts. An error says which set has no
+// reference, or that no set has sleeping.
 struct SourceRuns {
   ResultsReader* reader;
   std::vector<RunRow> runs;
