@@ -12,9 +12,12 @@ add_library(sandpile_cli STATIC
   cli/bench_sleeping.cpp
   cli/bench_scenes.cpp
   cli/lammps_peer.cpp
+  cli/resolve_run.cpp
+  cli/stored_heap.cpp
 )
 target_include_directories(sandpile_cli PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(sandpile_cli PUBLIC sandpile_engine sandpile_render CLI11::CLI11 fmt::fmt PRIVATE sandpile_warnings)
+target_link_libraries(sandpile_cli PUBLIC sandpile_engine sandpile_render CLI11::CLI11 fmt::fmt
+  PRIVATE sandpile_study sandpile_scheduler sandpile_store sandpile_warnings)
 
 add_executable(sandpile cli/main.cpp cli/check_command.cpp cli/run_command.cpp cli/store_commands.cpp
   cli/drops_so_far.cpp)

@@ -134,10 +134,19 @@ void register_bench_command(CLI::App& app) {
                       "further drops from it with sleeping and with every grain awake: their "
                       "cost, Φ and avalanche sizes")
           ->check(CLI::PositiveNumber);
-  cmd->add_option("--compare-drops", o->sleeping.compare_drops,
-                  "Drops compared after --sleeping's heap")
-      ->check(CLI::PositiveNumber)
-      ->needs(sleeping);
+  auto* from = cmd->add_option("--sleeping-from", o->sleeping.from_db,
+                               "Instead of growing --sleeping's heap, take it from this store: "
+                               "the checkpoint of the run --run, which has not ended, with that "
+                               "run's scene")
+                   ->check(CLI::ExistingFile)
+                   ->excludes(sleeping);
+  from->needs(cmd->add_option("--run", o->sleeping.from_run,
+                              "With --sleeping-from: the run id, or a unique prefix of it")
+                  ->needs(from));
+  // This and the two below need --sleeping or --sleeping-from; CLI11's needs() knows only "and".
+  auto* compare_drops =
+      cmd->add_option("--compare-drops", o->sleeping.compare_drops, "Drops compared after the heap")
+          ->check(CLI::PositiveNumber);
   cmd->add_option("--seed", o->sleeping.seed, "Seed of --sleeping's heap")->needs(sleeping);
   cmd->add_option("--scene", o->sleeping.scene_file,
                   "Scene file of --sleeping's heap instead of the built-in one (composite, "
@@ -148,20 +157,23 @@ void register_bench_command(CLI::App& app) {
   auto* paired =
       cmd->add_flag("--paired", o->sleeping.paired,
                     "Continue --sleeping's heap with every grain awake, and run each of its drops "
-                    "also with sleeping from the same state, so that the avalanche sizes pair up")
-          ->needs(sleeping);
-  cmd->add_option("--compare-sleep", o->sleeping.compare_sleep_file,
-                  "Scene file whose [sleep] thresholds the compared drops with sleeping use; "
-                  "the heap still grows with its own")
-      ->check(CLI::ExistingFile)
-      ->needs(sleeping);
+                    "also with sleeping from the same state, so that the avalanche sizes pair up");
+  auto* compare_sleep =
+      cmd->add_option("--compare-sleep", o->sleeping.compare_sleep_file,
+                      "Scene file whose [sleep] thresholds the compared drops with sleeping use; "
+                      "the heap still grows with its own")
+          ->check(CLI::ExistingFile);
   cmd->add_option("--hold", o->sleeping.hold_s,
                   "With --paired: before each drop, also leave the heap this many seconds "
                   "without a new grain, awake and with sleeping, and count the grains it displaces")
       ->check(CLI::PositiveNumber)
       ->needs(paired);
-  cmd->callback([o, sleeping] {
-    if (sleeping->count() > 0) {
+  cmd->callback([o, sleeping, from, compare_drops, paired, compare_sleep] {
+    const bool heap = sleeping->count() > 0 || from->count() > 0;
+    for (const auto* option : {compare_drops, paired, compare_sleep})
+      if (option->count() > 0 && !heap)
+        throw CLI::ValidationError(option->get_name(), "needs --sleeping or --sleeping-from");
+    if (heap) {
       o->sleeping.json = o->json;
       run_sleeping_bench(o->sleeping);
       return;

@@ -15,6 +15,7 @@
 #include "engine/protocol/runner.hpp"
 #include "engine/scene/scene_file.hpp"
 #include "sweep/cli/bench_scenes.hpp"
+#include "sweep/cli/stored_heap.hpp"
 
 namespace sandpile::cli {
 
@@ -79,33 +80,80 @@ std::int64_t held_displacement(const SceneConfig& c, std::span<const std::byte> 
   return count_displaced(before, r->world(), DropMeasurement(c).threshold_m(), -1);
 }
 
-// sleep_speed replaces the default sleep speed when given.
-SceneConfig sleeping_heap(const SleepingBenchOptions& o, std::optional<double> sleep_speed) {
+// The heap the compared drops start from, grown here or taken from a store.
+struct Heap {
+  SceneConfig scene;  // with sleeping, and room for the compared drops
+  std::vector<std::byte> state;
+  std::int64_t grains = 0;
+  std::size_t disks = 0;
+  DropsCost grow;  // empty for a stored heap, but for its wall time
+  std::string origin;
+  std::string run_id;  // of a stored heap
+};
+
+SceneConfig with_room(SceneConfig c, std::int64_t grains, std::int64_t compare_drops) {
+  c.drop.grains = grains + compare_drops;
+  c.effects |= effect_sleeping;
+  return c;
+}
+
+Heap stored_heap(const SleepingBenchOptions& o) {
+  StoredHeap s = load_stored_heap(o.from_db, o.from_run);
+  // The state of the sleeping grains is part of the engine's bytes, and restore() refuses
+  // bytes of other effects.
+  if (!s.scene.has(effect_sleeping))
+    throw std::runtime_error(fmt::format(
+        "{}: run {} grew without sleeping, and its heap can only be continued without it",
+        o.from_db, s.run_id));
+  if (!s.warning.empty()) fmt::print(stderr, "bench --sleeping-from: {}\n", s.warning);
+  Heap h;
+  h.scene = with_room(s.scene, s.drops, o.compare_drops);
+  h.state = std::move(s.engine);
+  auto probe = make_runner(h.scene);
+  probe->restore(h.state);
+  h.grains = probe->drops_done();
+  h.disks = probe->world().disks.size();
+  h.grow.wall_s = s.wall_s;
+  h.grow.simulated_s = probe->world().time_s;
+  h.origin = fmt::format("run {} of {}", s.run_id.substr(0, 12), o.from_db);
+  h.run_id = s.run_id;
+  return h;
+}
+
+Heap grown_heap(const SleepingBenchOptions& o) {
   SceneConfig c =
       o.scene_file.empty() ? heap_scene(0, o.seed, "gear6") : parse_scene_file(o.scene_file);
   if (o.scene_file.empty()) c.source = "bench:sleeping-heap";
-  c.drop.grains = o.grains + o.compare_drops;
   c.seed = o.seed;
-  c.effects |= effect_sleeping;
-  if (sleep_speed) c.sleep.sleep_speed_m_s = *sleep_speed;
-  return c;
+  Heap h;
+  h.scene = with_room(c, o.grains, o.compare_drops);
+  auto grower = make_runner(h.scene);
+  // Progress goes to stderr in either mode: a heap of 1100 grains takes hours to grow.
+  h.grow = run_drops(*grower, o.grains, true, false);
+  h.state = grower->checkpoint();
+  h.grains = o.grains;
+  h.disks = grower->world().disks.size();
+  h.origin = fmt::format(
+      "{}, seed {}", o.scene_file.empty() ? std::string("composite heap, L/r = 4") : o.scene_file,
+      o.seed);
+  return h;
 }
 
 }  // namespace
 
 void run_sleeping_bench(const SleepingBenchOptions& o) {
-  const SceneConfig with_sleep = sleeping_heap(o, std::nullopt);
   // Read before the growth, which may take hours, so that a bad file fails at once.
-  SceneConfig compared = with_sleep;
-  if (!o.compare_sleep_file.empty()) compared.sleep = parse_scene_file(o.compare_sleep_file).sleep;
-  auto grower = make_runner(with_sleep);
-  // Progress goes to stderr in either mode: a heap of 1100 grains takes hours to grow.
-  const DropsCost grow = run_drops(*grower, o.grains, true, false);
-  const std::vector<std::byte> state = grower->checkpoint();
-  const auto disks = grower->world().disks.size();
+  std::optional<SleepParams> compare_sleep;
+  if (!o.compare_sleep_file.empty()) compare_sleep = parse_scene_file(o.compare_sleep_file).sleep;
+  const Heap heap = o.from_db.empty() ? grown_heap(o) : stored_heap(o);
+  const DropsCost& grow = heap.grow;
+  const std::vector<std::byte>& state = heap.state;
 
+  SceneConfig compared = heap.scene;
+  if (compare_sleep) compared.sleep = *compare_sleep;
   // The same state continued twice; a sleep speed of 0 wakes every grain on restore.
-  const SceneConfig all_awake_heap = sleeping_heap(o, 0);
+  SceneConfig all_awake_heap = heap.scene;
+  all_awake_heap.sleep.sleep_speed_m_s = 0;
   auto asleep = make_runner(compared);
   auto awake = make_runner(all_awake_heap);
   awake->restore(state);
@@ -131,34 +179,47 @@ void run_sleeping_bench(const SleepingBenchOptions& o) {
 
   const double per_s_ratio = all_awake.per_simulated_s() / sleeping.per_simulated_s();
   const double per_drop_ratio = all_awake.per_drop() / sleeping.per_drop();
+  // The work ratio, free of the machine's load: disks integrated per simulated second. It
+  // leaves out what sleeping itself costs (wake tests, list updates), which the wall-time
+  // ratios include.
+  const double work_ratio =
+      (all_awake.disk_steps / all_awake.simulated_s) / (sleeping.disk_steps / sleeping.simulated_s);
+  const bool grown = o.from_db.empty();
+  // A stored heap's growth was not watched here: how many disks were awake is unknown.
+  const std::string grow_awake = grown ? fmt::format("{:.1f}", grow.mean_awake()) : "null";
   if (o.json) {
     fmt::print(
-        "{{\"grains\": {}, \"disks\": {}, \"grow_wall_s\": {:.3f}, \"grow_simulated_s\": {:.4f}, "
-        "\"grow_mean_awake_disks\": {:.1f}, \"compare_drops\": {}, \"paired\": {}, "
+        "{{\"grains\": {}, \"disks\": {}, \"from_run\": {}, \"grow_wall_s\": {:.3f}, "
+        "\"grow_simulated_s\": {:.4f}, "
+        "\"grow_mean_awake_disks\": {}, \"compare_drops\": {}, \"paired\": {}, "
         "\"sleeping_wall_per_drop_s\": {:.4f}, "
         "\"awake_wall_per_drop_s\": {:.4f}, \"sleeping_wall_per_simulated_s\": {:.4f}, "
         "\"awake_wall_per_simulated_s\": {:.4f}, \"sleeping_mean_awake_disks\": {:.1f}, "
         "\"awake_mean_awake_disks\": {:.1f}, "
         "\"speedup_per_simulated_s\": {:.2f}, \"speedup_per_drop\": {:.2f}, "
+        "\"work_ratio_per_simulated_s\": {:.2f}, "
         "\"sleeping_slope_deg\": {:.3f}, \"awake_slope_deg\": {:.3f}, "
         "\"sleeping_slope_fit_deg\": {:.3f}, \"awake_slope_fit_deg\": {:.3f}, "
         "\"sleeping_avalanche_sizes\": [{}], \"awake_avalanche_sizes\": [{}], "
         "\"hold_s\": {}, \"sleeping_hold_displaced\": [{}], \"awake_hold_displaced\": [{}]}}\n",
-        o.grains, disks, grow.wall_s, grow.simulated_s, grow.mean_awake(), o.compare_drops,
-        o.paired, sleeping.per_drop(), all_awake.per_drop(), sleeping.per_simulated_s(),
-        all_awake.per_simulated_s(), sleeping.mean_awake(), all_awake.mean_awake(), per_s_ratio,
-        per_drop_ratio, sleeping.mean(&DropRecord::slope_deg),
-        all_awake.mean(&DropRecord::slope_deg), sleeping.mean(&DropRecord::slope_fit_deg),
-        all_awake.mean(&DropRecord::slope_fit_deg), sleeping.avalanche_sizes(),
-        all_awake.avalanche_sizes(), o.hold_s, fmt::join(hold_sleeping, ", "),
-        fmt::join(hold_awake, ", "));
+        heap.grains, heap.disks, grown ? "null" : fmt::format("\"{}\"", heap.run_id), grow.wall_s,
+        grow.simulated_s, grow_awake, o.compare_drops, o.paired, sleeping.per_drop(),
+        all_awake.per_drop(), sleeping.per_simulated_s(), all_awake.per_simulated_s(),
+        sleeping.mean_awake(), all_awake.mean_awake(), per_s_ratio, per_drop_ratio, work_ratio,
+        sleeping.mean(&DropRecord::slope_deg), all_awake.mean(&DropRecord::slope_deg),
+        sleeping.mean(&DropRecord::slope_fit_deg), all_awake.mean(&DropRecord::slope_fit_deg),
+        sleeping.avalanche_sizes(), all_awake.avalanche_sizes(), o.hold_s,
+        fmt::join(hold_sleeping, ", "), fmt::join(hold_awake, ", "));
     return;
   }
-  fmt::print(
-      "{}, seed {}: {} grains grown with sleeping in {:.1f} s "
-      "({:.1f} s simulated, {:.0f} of {} disks awake on average)\n",
-      o.scene_file.empty() ? std::string("composite heap, L/r = 4") : o.scene_file, o.seed,
-      o.grains, grow.wall_s, grow.simulated_s, grow.mean_awake(), disks);
+  if (grown)
+    fmt::print(
+        "{}: {} grains grown with sleeping in {:.1f} s "
+        "({:.1f} s simulated, {} of {} disks awake on average)\n",
+        heap.origin, heap.grains, grow.wall_s, grow.simulated_s, grow_awake, heap.disks);
+  else
+    fmt::print("{}: {} grains ({} disks), grown by the run in {:.1f} s ({:.1f} s simulated)\n",
+               heap.origin, heap.grains, heap.disks, grow.wall_s, grow.simulated_s);
   if (o.paired)
     fmt::print(
         "{} further drops with every grain awake, each also run with sleeping from the "
@@ -173,8 +234,10 @@ void run_sleeping_bench(const SleepingBenchOptions& o) {
     fmt::print("  {:<12} {:>12.3f} {:>22.2f} {:>18.1f} {:>10.2f} {:>10.2f}  {}\n", name,
                c.per_drop(), c.per_simulated_s(), c.mean_awake(), c.mean(&DropRecord::slope_deg),
                c.mean(&DropRecord::slope_fit_deg), c.avalanche_sizes());
-  fmt::print("speed-up of sleeping: {:.2f}x per simulated second, {:.2f}x per drop\n", per_s_ratio,
-             per_drop_ratio);
+  fmt::print(
+      "speed-up of sleeping: {:.2f}x per simulated second, {:.2f}x per drop; "
+      "{:.2f}x fewer disks integrated per simulated second\n",
+      per_s_ratio, per_drop_ratio, work_ratio);
   if (o.hold_s > 0)
     fmt::print(
         "left {} s without a new grain before each drop, the heap displaced {} grains with "

@@ -13,6 +13,10 @@ struct SleepingBenchOptions {
   std::int64_t grains = 300;  // heap size before the compared drops
   std::int64_t compare_drops = 3;
   std::uint64_t seed = 1;
+  // Instead of growing the heap, take it from the checkpoint of a stored run that has not
+  // ended, with the run's scene (sweep/cli/stored_heap.hpp); grains, seed and scene_file are
+  // then unused.
+  std::string from_db, from_run;
   // A scene file for the heap instead of the built-in one (thresholds, L/r, integrator …); its
   // grain count and seed are replaced, and sleeping is added to its effects.
   std::string scene_file;

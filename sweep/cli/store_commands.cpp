@@ -15,6 +15,7 @@
 #include "engine/render/pile_picture.hpp"
 #include "sweep/cli/commands.hpp"
 #include "sweep/cli/drops_so_far.hpp"
+#include "sweep/cli/resolve_run.hpp"
 #include "sweep/store/merge.hpp"
 #include "sweep/store/query.hpp"
 #include "sweep/store/schema.hpp"
@@ -104,25 +105,6 @@ struct SnapshotOptions {
   std::optional<std::int64_t> drop;
   int width_px = 1200;
 };
-
-// A unique run whose id starts with `prefix`, as printed by status and query.
-std::string resolve_run(store::SqliteDb& db, const std::string& prefix) {
-  store::Statement select =
-      db.prepare("SELECT id FROM runs WHERE substr(id, 1, length(?1)) = ?1 ORDER BY id LIMIT 6");
-  select.bind_all(std::string_view(prefix));
-  std::vector<std::string> ids;
-  while (select.step()) ids.push_back(select.column_text(0));
-  if (ids.empty()) {
-    throw std::runtime_error(fmt::format("{}: no run id starts with '{}'", db.path(), prefix));
-  }
-  if (ids.size() > 1) {
-    throw std::runtime_error(fmt::format(
-        "{}: run id prefix '{}' is ambiguous: {}{}", db.path(), prefix,
-        fmt::join(ids.begin(), ids.begin() + std::min<std::ptrdiff_t>(5, std::ssize(ids)), ", "),
-        ids.size() > 5 ? ", ..." : ""));
-  }
-  return ids.front();
-}
 
 struct StatusOptions {
   std::string db, run;

@@ -1,5 +1,6 @@
 // A sweep killed with SIGKILL at several moments, or stopped with SIGINT, and resumed by the
 // same command ends with the same rows as a sweep that was never interrupted.
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 #include <signal.h>
 
@@ -137,8 +138,10 @@ struct SigintStop : KillResume {
   std::filesystem::path db = dir / "stopped.sqlite";
   ProcessResult result;
 
+  virtual std::string study_text() const { return small_study_text("longer", "", 20); }
+
   void SetUp() override {
-    study = write_file(dir / "longer.toml", small_study_text("longer", "", 20));
+    study = write_file(dir / "longer.toml", study_text());
     ASSERT_EQ(run_sandpile(args(reference), dir).exit_code, 0);
     ASSERT_TRUE(interrupt_when(
         db, SIGINT, [](const Progress& p) { return p.done >= 1 && p.early_checkpoints >= 1; },
@@ -194,6 +197,81 @@ TEST_F(SigintStop, StatusShowsTheDropsAnInterruptedRunHasCheckpointed) {
   EXPECT_NE(none.output.find(untouched.front()), std::string::npos) << none.output;
   // --csv belongs to --run.
   EXPECT_NE(run_sandpile({"status", db.string(), "--csv"}, dir).exit_code, 0);
+}
+
+// The same stop, of a study whose scene has sleeping: a heap `bench --sleeping-from` can take.
+struct SigintStopWithSleeping : SigintStop {
+  std::string study_text() const override {
+    std::string text = SigintStop::study_text();
+    const std::string platform = "\"platform\"]";
+    text.replace(text.find(platform), platform.size(), "\"platform\", \"sleeping\"]");
+    return text;
+  }
+};
+
+// `bench --sleeping-from` continues the heap of an interrupted run from its checkpoint, with
+// the run's own scene: the compared drop with sleeping is the drop the uninterrupted run made
+// next. The store is only read.
+TEST_F(SigintStopWithSleeping, BenchSleepingFromContinuesTheHeapOfTheCheckpoint) {
+  const auto checkpointed = rows(db,
+                                 "SELECT c.run_id, c.\"drop\" FROM checkpoints c JOIN runs r "
+                                 "ON r.id = c.run_id WHERE r.status = 'pending' LIMIT 1");
+  ASSERT_EQ(checkpointed.size(), 1u) << result.output;
+  const std::string run = checkpointed.front().substr(0, checkpointed.front().find('|'));
+  const long drops = std::stol(checkpointed.front().substr(run.size() + 1));
+  const auto before = file_bytes(db);
+
+  const ProcessResult bench = run_sandpile({"bench", "--sleeping-from", db.string(), "--run",
+                                            run.substr(0, 10), "--compare-drops", "1", "--json"},
+                                           dir);
+  ASSERT_EQ(bench.exit_code, 0) << bench.output;
+  const std::string& out = bench.output;
+  EXPECT_NE(out.find(fmt::format("\"grains\": {},", drops)), std::string::npos) << out;
+  EXPECT_NE(out.find(fmt::format("\"disks\": {},", 5 * drops)), std::string::npos) << out;
+  EXPECT_NE(out.find(fmt::format("\"from_run\": \"{}\"", run)), std::string::npos) << out;
+  EXPECT_NE(out.find("\"grow_mean_awake_disks\": null"), std::string::npos) << out;
+  const auto next = rows(reference, fmt::format("SELECT printf('%.3f', slope_deg) FROM drops "
+                                                "WHERE run_id = '{}' AND \"drop\" = {}",
+                                                run, drops + 1));
+  ASSERT_EQ(next.size(), 1u);
+  EXPECT_NE(out.find(fmt::format("\"sleeping_slope_deg\": {},", next.front())), std::string::npos)
+      << "drop " << drops + 1 << " of the uninterrupted run has slope " << next.front() << "\n"
+      << out;
+  EXPECT_EQ(file_bytes(db), before);
+
+  // A run that ended keeps no checkpoint, and one never started has none: both are refused,
+  // naming the store and the run.
+  for (const char* status : {"done", "pending"}) {
+    const auto id = rows(db, fmt::format("SELECT id FROM runs WHERE status = '{}' AND id NOT IN "
+                                         "(SELECT run_id FROM checkpoints) LIMIT 1",
+                                         status));
+    ASSERT_EQ(id.size(), 1u) << status;
+    const ProcessResult refused = run_sandpile(
+        {"bench", "--sleeping-from", db.string(), "--run", id.front(), "--compare-drops", "1"},
+        dir);
+    EXPECT_NE(refused.exit_code, 0) << refused.output;
+    EXPECT_NE(refused.output.find("has no checkpoint"), std::string::npos) << refused.output;
+    EXPECT_NE(refused.output.find(id.front()), std::string::npos) << refused.output;
+    EXPECT_NE(refused.output.find(db.string()), std::string::npos) << refused.output;
+  }
+  EXPECT_NE(run_sandpile({"bench", "--sleeping-from", db.string(), "--run", "zzz"}, dir).exit_code,
+            0);
+  // --run belongs to --sleeping-from, and --compare-drops to a heap.
+  EXPECT_NE(run_sandpile({"bench", "--sleeping-from", db.string()}, dir).exit_code, 0);
+  EXPECT_NE(run_sandpile({"bench", "--compare-drops", "2"}, dir).exit_code, 0);
+}
+
+// A heap grown without sleeping cannot be continued with it (its checkpoint holds no sleep
+// state), and says so.
+TEST_F(SigintStop, BenchSleepingFromRefusesAHeapGrownWithoutSleeping) {
+  const auto checkpointed = rows(db, "SELECT run_id FROM checkpoints LIMIT 1");
+  ASSERT_EQ(checkpointed.size(), 1u) << result.output;
+  const ProcessResult refused = run_sandpile({"bench", "--sleeping-from", db.string(), "--run",
+                                              checkpointed.front(), "--compare-drops", "1"},
+                                             dir);
+  EXPECT_NE(refused.exit_code, 0) << refused.output;
+  EXPECT_NE(refused.output.find("grew without sleeping"), std::string::npos) << refused.output;
+  EXPECT_NE(refused.output.find(checkpointed.front()), std::string::npos) << refused.output;
 }
 
 }  // namespace
