@@ -9,6 +9,7 @@
 #include <optional>
 #include <span>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "engine/measure/drop_measurement.hpp"
@@ -51,7 +52,9 @@ struct DropsCost {
   }
 };
 
-DropsCost run_drops(Runner& runner, std::int64_t drops, bool progress, bool measure) {
+// Progress on stderr every `progress_every` drops (0: none), naming the drops `what`.
+DropsCost run_drops(Runner& runner, std::int64_t drops, std::int64_t progress_every,
+                    std::string_view what, bool measure) {
   DropsCost c;
   std::optional<DropMeasurement> m;
   if (measure) m.emplace(runner.config());
@@ -64,8 +67,8 @@ DropsCost run_drops(Runner& runner, std::int64_t drops, bool progress, bool meas
     c.simulated_s += static_cast<double>(ev.steps) * runner.dt();
     c.disk_steps += ev.disk_steps;
     c.steps += ev.steps;
-    if (progress && (k + 1) % 50 == 0)
-      fmt::print(stderr, "bench --sleeping: {} grains in {:.0f} s\n", k + 1, c.wall_s);
+    if (progress_every > 0 && (k + 1) % progress_every == 0)
+      fmt::print(stderr, "bench --sleeping: {} {} in {:.0f} s\n", k + 1, what, c.wall_s);
   }
   return c;
 }
@@ -129,7 +132,7 @@ Heap grown_heap(const SleepingBenchOptions& o) {
   h.scene = with_room(c, o.grains, o.compare_drops);
   auto grower = make_runner(h.scene);
   // Progress goes to stderr in either mode: a heap of 1100 grains takes hours to grow.
-  h.grow = run_drops(*grower, o.grains, true, false);
+  h.grow = run_drops(*grower, o.grains, 50, "grains", false);
   h.state = grower->checkpoint();
   h.grains = o.grains;
   h.disks = grower->world().disks.size();
@@ -167,14 +170,18 @@ void run_sleeping_bench(const SleepingBenchOptions& o) {
         hold_sleeping.push_back(held_displacement(compared, before, o.hold_s));
       }
       asleep->restore(before);
-      sleeping.add(run_drops(*asleep, 1, false, true));
-      all_awake.add(run_drops(*awake, 1, false, true));
+      sleeping.add(run_drops(*asleep, 1, 0, "", true));
+      all_awake.add(run_drops(*awake, 1, 0, "", true));
       fmt::print(stderr, "bench --sleeping: compared drop {} of {}\n", k + 1, o.compare_drops);
     }
   } else {
     asleep->restore(state);
-    sleeping = run_drops(*asleep, o.compare_drops, false, true);
-    all_awake = run_drops(*awake, o.compare_drops, false, true);
+    // A compared drop of an 1100-grain heap takes a minute with every grain awake.
+    const auto of = [&](std::string_view branch) {
+      return fmt::format("of {} compared drops {}", o.compare_drops, branch);
+    };
+    sleeping = run_drops(*asleep, o.compare_drops, 5, of("with sleeping"), true);
+    all_awake = run_drops(*awake, o.compare_drops, 5, of("all awake"), true);
   }
 
   const double per_s_ratio = all_awake.per_simulated_s() / sleeping.per_simulated_s();
