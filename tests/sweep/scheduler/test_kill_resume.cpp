@@ -9,6 +9,7 @@
 #include <sstream>
 #include <string>
 #include <thread>
+#include <utility>
 #include <vector>
 
 #include "scheduler_test_support.hpp"
@@ -147,6 +148,16 @@ struct SigintStop : KillResume {
         db, SIGINT, [](const Progress& p) { return p.done >= 1 && p.early_checkpoints >= 1; },
         result));
   }
+
+  // A run the stop left with a checkpoint, and its drops so far; an empty id when there is none.
+  std::pair<std::string, long> checkpointed_run() const {
+    const auto found = rows(db,
+                            "SELECT c.run_id, c.\"drop\" FROM checkpoints c JOIN runs r "
+                            "ON r.id = c.run_id WHERE r.status = 'pending' LIMIT 1");
+    if (found.size() != 1) return {"", 0};
+    const std::string run = found.front().substr(0, found.front().find('|'));
+    return {run, std::stol(found.front().substr(run.size() + 1))};
+  }
 };
 
 TEST_F(SigintStop, CheckpointsExitsCleanlyAndResumes) {
@@ -166,12 +177,8 @@ TEST_F(SigintStop, CheckpointsExitsCleanlyAndResumes) {
 // Until a run ends its drops travel in its checkpoint. `status --run` shows them there, and they
 // are the first drops of the same run in a sweep that was never interrupted.
 TEST_F(SigintStop, StatusShowsTheDropsAnInterruptedRunHasCheckpointed) {
-  const auto checkpointed = rows(db,
-                                 "SELECT c.run_id, c.\"drop\" FROM checkpoints c JOIN runs r "
-                                 "ON r.id = c.run_id WHERE r.status = 'pending' LIMIT 1");
-  ASSERT_EQ(checkpointed.size(), 1u) << result.output;
-  const std::string run = checkpointed.front().substr(0, checkpointed.front().find('|'));
-  const long drops = std::stol(checkpointed.front().substr(run.size() + 1));
+  const auto [run, drops] = checkpointed_run();
+  ASSERT_FALSE(run.empty()) << result.output;
 
   const ProcessResult so_far =
       run_sandpile({"status", db.string(), "--run", run.substr(0, 10), "--csv"}, dir);
@@ -213,12 +220,8 @@ struct SigintStopWithSleeping : SigintStop {
 // the run's own scene: the compared drop with sleeping is the drop the uninterrupted run made
 // next. The store is only read.
 TEST_F(SigintStopWithSleeping, BenchSleepingFromContinuesTheHeapOfTheCheckpoint) {
-  const auto checkpointed = rows(db,
-                                 "SELECT c.run_id, c.\"drop\" FROM checkpoints c JOIN runs r "
-                                 "ON r.id = c.run_id WHERE r.status = 'pending' LIMIT 1");
-  ASSERT_EQ(checkpointed.size(), 1u) << result.output;
-  const std::string run = checkpointed.front().substr(0, checkpointed.front().find('|'));
-  const long drops = std::stol(checkpointed.front().substr(run.size() + 1));
+  const auto [run, drops] = checkpointed_run();
+  ASSERT_FALSE(run.empty()) << result.output;
   const auto before = file_bytes(db);
 
   const ProcessResult bench = run_sandpile({"bench", "--sleeping-from", db.string(), "--run",
