@@ -1,7 +1,8 @@
 // `sandpile bench --sleeping N`: what sleeping buys on a real heap (issue 6). A composite pile
 // is grown to N grains with sleeping (the wall time of that is the headline figure), then the
 // same further drops are run from its state twice: with sleeping, and with every grain awake,
-// and measured (Φ, line fit, N_A), so the two branches also compare in accuracy.
+// and measured (Φ, line fit, N_A), so the two branches also compare in accuracy. With
+// `--sleeping-from` the heap is instead a stored run's checkpoint, which skips hours of growth.
 #pragma once
 
 #include <cstdint>
