@@ -114,7 +114,12 @@ Heap stored_heap(const SleepingBenchOptions& o) {
   h.state = std::move(s.engine);
   auto probe = make_runner(h.scene);
   probe->restore(h.state);
-  h.grains = probe->drops_done();
+  // As on resume (run_executor.cpp): records and engine must agree on how many drops were made.
+  if (probe->drops_done() != s.drops)
+    throw std::runtime_error(
+        fmt::format("{}: the checkpoint of run {} has {} drop records for {} drops", o.from_db,
+                    s.run_id, s.drops, probe->drops_done()));
+  h.grains = s.drops;
   h.disks = probe->world().disks.size();
   h.grow.wall_s = s.wall_s;
   h.grow.simulated_s = probe->world().time_s;

@@ -5,7 +5,6 @@
 #include <algorithm>
 #include <stdexcept>
 
-#include "engine/protocol/runner.hpp"
 #include "sweep/cli/resolve_run.hpp"
 #include "sweep/scheduler/run_checkpoint.hpp"
 #include "sweep/store/sqlite_db.hpp"
