@@ -7,9 +7,10 @@ add_library(sandpile_engine STATIC
   state/grain_builder.cpp
   state/snapshot_of.cpp
   neighbors/verlet_list.cpp
-  effects/sleeping.cpp
+  effects/sleep_state.cpp
   integrate/integrator.cpp
   integrate/time_step.cpp
+  integrate/step_choice.cpp
   scene/pair_kinds.cpp
   scene/catalogue.cpp
   scene/catalogue_awake.cpp
@@ -17,6 +18,7 @@ add_library(sandpile_engine STATIC
   scene/table_reader.cpp
   scene/scene_file.cpp
   protocol/drop_placement.cpp
+  protocol/explicit_bodies.cpp
   measure/surface_profile.cpp
   measure/heap_measures.cpp
   measure/drop_measurement.cpp

@@ -1,21 +1,28 @@
 // Removal of grains that fell off the ends of a finite platform (SPEC 2.5): once a grain's
 // centre of mass is below the platform and beyond its ends it can never come back, so it
-// leaves the system and its mass is counted as lost.
+// leaves the system and its mass is counted as lost. No force: the engine asks fallen() at
+// every neighbour rebuild (a falling grain moves, so rebuilds keep coming while it falls).
 #pragma once
 
 #include <string_view>
 #include <vector>
 
+#include "engine/effects/effect.hpp"
 #include "engine/state/world.hpp"
 
 namespace sandpile {
 
 struct EdgeRemoval {
   static constexpr std::string_view name = "removal";
-  static constexpr bool needs_rotation = false;
 
-  // Flags the grains to remove. Cheap enough to run at every neighbour rebuild: a falling
-  // grain moves, so rebuilds keep coming while it falls.
+  // platform.kind = "finite" is checked with the other parameters (scene_file.cpp).
+  static constexpr std::string_view conflict(const EffectQuery& on, GrainModel) {
+    return on.has("platform") ? ""
+                              : "removal needs a finite platform: add \"platform\" and set "
+                                "platform.kind = \"finite\"";
+  }
+
+  // Flags the grains to remove.
   static std::vector<bool> fallen(const World& w) {
     const auto& d = w.disks;
     const auto& p = *w.platform;

@@ -1,11 +1,16 @@
 // Internal damped springs of composite grains (Eq. 5–6): the four edges and the four spokes,
-// damped along the spring axis with m_eff of the pair (SPEC 8.1, 8.3).
+// damped along the spring axis with m_eff of the pair (SPEC 8.1, 8.3). Composite grains need
+// them and round disks have none.
 #pragma once
 
 #include <cmath>
 #include <string_view>
 #include <vector>
 
+#include "engine/effects/effect.hpp"
+#include "engine/effects/effect_context.hpp"
+#include "engine/integrate/time_step.hpp"
+#include "engine/state/disk_range.hpp"
 #include "engine/state/material.hpp"
 #include "engine/state/world.hpp"
 
@@ -13,18 +18,66 @@ namespace sandpile {
 
 struct GrainSprings {
   static constexpr std::string_view name = "springs";
-  static constexpr bool needs_rotation = false;
+
+  static constexpr std::string_view conflict(const EffectQuery&, GrainModel model) {
+    return model == GrainModel::disk
+               ? "springs belong to composite grains; round disks (model = \"disk\") have none"
+               : "";
+  }
+  static constexpr std::string_view missing(GrainModel model) {
+    return model == GrainModel::composite
+               ? "composite grains need \"springs\" to hold their five disks together"
+               : "";
+  }
+
+  // The springs of the moving grains.
+  template <class Ctx>
+  static void add_forces(Ctx& ctx) {
+    add(ctx.world, ctx.config.material, ctx.grains);
+  }
 
   // F = α (C − d) − γ_sp m_eff ḋ along (x_i − x_j)/d: pushes apart when compressed.
-  static void add(World& w, const Material& mat) { add_range(w, mat, 0, w.springs.size()); }
-
-  // Only the springs of the listed (awake) grains.
-  static void add(World& w, const Material& mat, const std::vector<std::int32_t>& grains) {
-    for (const auto g : grains) {
+  static void add(World& w, const Material& mat, const AllGrains&) {
+    add_range(w, mat, 0, w.springs.size());
+  }
+  static void add(World& w, const Material& mat, const ListedGrains& grains) {
+    for (const auto g : *grains.list) {
       const auto& gr = w.grains[static_cast<std::size_t>(g)];
       add_range(w, mat, static_cast<std::size_t>(gr.first_spring),
                 static_cast<std::size_t>(gr.first_spring + gr.spring_count));
     }
+  }
+
+  // ½ α (C − d)² per spring.
+  template <class Ctx>
+  static void add_bond_energy(const Ctx& ctx, double& e) {
+    const auto& d = ctx.world.disks;
+    const auto& s = ctx.world.springs;
+    for (std::size_t k = 0; k < s.size(); ++k) {
+      const double ext =
+          s.rest_length[k] - (d.position.col(s.first[k]) - d.position.col(s.second[k])).norm();
+      e += 0.5 * ctx.config.material.spring_stiffness * ext * ext;
+    }
+  }
+
+  template <class Config>
+  static void add_pair_kinds(const Config& c, const SceneMasses& m, std::vector<PairKind>& kinds) {
+    if (!std::isfinite(m.lightest_spring_pair)) return;
+    const auto& mat = c.material;
+    kinds.push_back(
+        {"internal spring", mat.spring_stiffness, mat.spring_damping, m.lightest_spring_pair});
+    // A disk of a grain is held by several bonds at once, so its fastest mode is faster than
+    // any single pair's: a corner has two edges, a spoke that is also a contact, and one
+    // outside contact; the centre has four spokes that are also contacts. Gear-6 goes unstable
+    // at t_c/20 of the lightest pair without these (measured: energy jumps on landing).
+    const double a = mat.spring_stiffness, y = mat.normal_stiffness;
+    const double ga = mat.spring_damping, gy = mat.normal_damping;
+    const double m_spoke = m.corner * m.centre / (m.corner + m.centre);
+    kinds.push_back({"corner disk of a grain", 3 * a + 2 * y,
+                     (ga * m.corner + (ga + gy) * m_spoke + gy * m.corner) / m.corner, m.corner,
+                     PairKind::Mode::normal, true});
+    kinds.push_back({"centre disk of a grain", 4 * (a + y), 4 * (ga + gy) * m_spoke / m.centre,
+                     m.centre, PairKind::Mode::normal, true});
   }
 
  private:

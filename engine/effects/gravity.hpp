@@ -1,22 +1,32 @@
-// Gravity along −y. Applied where the forces are reset each step, so it costs no extra pass.
+// Gravity along −y, SPEC 2. First in the effect list, so it is the first term of each disk's
+// force sum.
 #pragma once
 
 #include <string_view>
 
-#include "engine/state/disks.hpp"
+#include "engine/state/disk_range.hpp"
+#include "engine/state/material.hpp"
+#include "engine/state/world.hpp"
 
 namespace sandpile {
 
 struct Gravity {
   static constexpr std::string_view name = "gravity";
-  static constexpr bool needs_rotation = false;
 
-  static void reset_forces(Disks& d, double g_m_s2) {
-    d.force.row(0).setZero();
-    d.force.row(1) = -g_m_s2 * d.mass.matrix().transpose();
+  // −m g ŷ on every moving disk.
+  template <class Ctx>
+  static void add_forces(Ctx& ctx) {
+    auto& d = ctx.world.disks;
+    const double g = ctx.config.material.gravity;
+    for_each_disk(ctx.disks, [&](std::int32_t k) { d.force(1, k) -= g * d.mass[k]; });
   }
-  static void reset_forces(Disks& d, double g_m_s2, const std::vector<std::int32_t>& awake) {
-    for (const auto k : awake) d.force.col(k) = Eigen::Vector2d{0, -g_m_s2 * d.mass[k]};
+
+  // Σ m g (y − reference_y), J.
+  static double field_energy(const World& w, const Material& m, double reference_y) {
+    const auto& d = w.disks;
+    return m.gravity * (d.mass.matrix().transpose() *
+                        (d.position.row(1).array() - reference_y).matrix().transpose())
+                           .value();
   }
 };
 

@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "engine/effects/contact_geometry.hpp"
+#include "engine/effects/effect.hpp"
 #include "engine/state/disks.hpp"
 #include "engine/state/material.hpp"
 
@@ -16,12 +17,12 @@ struct NoSpins {};
 
 template <class... Laws>
 struct PairLaws {
-  static constexpr bool needs_rotation = (Laws::needs_rotation || ...);
+  static constexpr bool needs_rotation = (effect_needs_rotation<Laws>() || ...);
   using SpinState = std::conditional_t<needs_rotation, Spins, NoSpins>;
 
   static PairForce evaluate(const ContactGeometry& g, const Material& m) {
     PairForce f;
-    (Laws::add(g, m, f), ...);
+    (Laws::pair_force(g, m, f), ...);
     return f;
   }
 };

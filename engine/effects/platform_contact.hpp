@@ -1,19 +1,28 @@
-// Contacts of moving disks with the fixed platform disks (SPEC 2.5): the same pair laws,
+// Contacts of moving disks with the fixed platform disks (SPEC 2.5): the scene's pair laws,
 // with infinite platform mass (m_eff = m of the moving disk) and a platform that neither
 // moves nor spins.
 #pragma once
 
 #include <cmath>
 #include <string_view>
+#include <vector>
 
+#include "engine/effects/effect_context.hpp"
 #include "engine/effects/pair_laws.hpp"
+#include "engine/integrate/time_step.hpp"
+#include "engine/neighbors/overlapping_pairs.hpp"
 #include "engine/neighbors/verlet_list.hpp"
 
 namespace sandpile {
 
 struct PlatformContact {
   static constexpr std::string_view name = "platform";
-  static constexpr bool needs_rotation = false;
+
+  template <class Ctx>
+  static void add_forces(Ctx& ctx) {
+    add<typename Ctx::Laws>(ctx.world, ctx.spins, ctx.config.material,
+                            ctx.neighbors.platform_pairs(), ctx.guard);
+  }
 
   template <class Laws>
   static void add(World& w, typename Laws::SpinState& spins, const Material& mat,
@@ -34,6 +43,22 @@ struct PlatformContact {
       guard.check(reach - dist, d.radius[i], pr[q], i, -1);
       add_fixed_contact<Laws>(d, spins, mat, i, n, reach - dist);
     }
+  }
+
+  // ½ Y ξ² per overlap with a platform disk.
+  template <class Ctx>
+  static void add_contact_energy(const Ctx& ctx, double& e) {
+    const double half_y = 0.5 * ctx.config.material.normal_stiffness;
+    for_each_platform_overlap(ctx.world, ctx.neighbors,
+                              [&](std::int32_t, const Eigen::Vector2d&, double, double xi) {
+                                e += xi > 0 ? half_y * xi * xi : 0.0;
+                              });
+  }
+
+  template <class Config>
+  static void add_pair_kinds(const Config& c, const SceneMasses& m, std::vector<PairKind>& kinds) {
+    kinds.push_back({"disk–floor contact", c.material.normal_stiffness, c.material.normal_damping,
+                     m.lightest_disk});
   }
 };
 

@@ -3,8 +3,12 @@
 #pragma once
 
 #include <string_view>
+#include <vector>
 
+#include "engine/effects/effect.hpp"
+#include "engine/effects/effect_context.hpp"
 #include "engine/effects/pair_laws.hpp"
+#include "engine/integrate/time_step.hpp"
 #include "engine/state/disk_range.hpp"
 #include "engine/state/world.hpp"
 
@@ -16,7 +20,16 @@ struct WallParams {
 
 struct Walls {
   static constexpr std::string_view name = "walls";
-  static constexpr bool needs_rotation = false;
+
+  static constexpr std::string_view conflict(const EffectQuery& on, GrainModel) {
+    return on.has("platform") ? "walls and platform cannot be combined" : "";
+  }
+
+  template <class Ctx>
+  static void add_forces(Ctx& ctx) {
+    add<typename Ctx::Laws>(ctx.world, ctx.spins, ctx.config.material, ctx.config.walls, ctx.guard,
+                            ctx.disks);
+  }
 
   template <class Laws, class Range>
   static void add(World& w, typename Laws::SpinState& spins, const Material& mat,
@@ -37,6 +50,25 @@ struct Walls {
         add_fixed_contact<Laws>(d, spins, mat, i, {-1, 0}, x - (walls.width_m - r));
       }
     });
+  }
+
+  // ½ Y ξ² per wall overlap, over every disk.
+  template <class Ctx>
+  static void add_contact_energy(const Ctx& ctx, double& e) {
+    const auto& d = ctx.world.disks;
+    const double half_y = 0.5 * ctx.config.material.normal_stiffness;
+    const double width = ctx.config.walls.width_m;
+    auto overlap_energy = [&](double xi) { return xi > 0 ? half_y * xi * xi : 0.0; };
+    for (std::int32_t i = 0; i < d.size(); ++i) {
+      const double r = d.radius[i], x = d.position(0, i), y = d.position(1, i);
+      e += overlap_energy(r - y) + overlap_energy(r - x) + overlap_energy(x - (width - r));
+    }
+  }
+
+  template <class Config>
+  static void add_pair_kinds(const Config& c, const SceneMasses& m, std::vector<PairKind>& kinds) {
+    kinds.push_back({"disk–floor contact", c.material.normal_stiffness, c.material.normal_damping,
+                     m.lightest_disk});
   }
 };
 

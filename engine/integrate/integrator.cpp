@@ -82,22 +82,8 @@ void Integrator::zero_history(std::int32_t disk) {
   if (!rotation_.higher.empty()) rotation_.zero(static_cast<std::size_t>(disk), 1);
 }
 
-void Integrator::predict(Disks& d, Spins* spins, const std::vector<std::int32_t>* awake) {
-  if (awake)
-    predict_range(d, spins, ListedDisks{awake});
-  else
-    predict_range(d, spins, AllDisks{d.size()});
-}
-
-void Integrator::correct(Disks& d, Spins* spins, const std::vector<std::int32_t>* awake) {
-  if (awake)
-    correct_range(d, spins, ListedDisks{awake});
-  else
-    correct_range(d, spins, AllDisks{d.size()});
-}
-
 template <class Range>
-void Integrator::predict_range(Disks& d, Spins* spins, const Range& range) {
+void Integrator::predict(Disks& d, Spins* spins, const Range& range) {
   if (choice_.kind == IntegratorKind::verlet) {
     verlet_half_kick(d.velocity.data(), d.force.data(), d.inv_mass.data(), range, 2, 0.5 * dt_);
     verlet_drift(d.position.data(), d.velocity.data(), range, 2, dt_);
@@ -118,7 +104,7 @@ void Integrator::predict_range(Disks& d, Spins* spins, const Range& range) {
 }
 
 template <class Range>
-void Integrator::correct_range(Disks& d, Spins* spins, const Range& range) {
+void Integrator::correct(Disks& d, Spins* spins, const Range& range) {
   if (choice_.kind == IntegratorKind::verlet) {
     verlet_half_kick(d.velocity.data(), d.force.data(), d.inv_mass.data(), range, 2, 0.5 * dt_);
     if (spins)
@@ -141,5 +127,10 @@ void Integrator::correct_range(Disks& d, Spins* spins, const Range& range) {
     });
   }
 }
+
+template void Integrator::predict(Disks&, Spins*, const AllDisks&);
+template void Integrator::predict(Disks&, Spins*, const ListedDisks&);
+template void Integrator::correct(Disks&, Spins*, const AllDisks&);
+template void Integrator::correct(Disks&, Spins*, const ListedDisks&);
 
 }  // namespace sandpile

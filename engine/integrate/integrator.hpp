@@ -38,10 +38,13 @@ class Integrator {
 
   // Gear: Taylor prediction of positions, velocities and higher derivatives. Verlet: half
   // kick with the last forces and drift. Forces are then evaluated at the predicted state.
-  // `awake` restricts both to the listed disks (scenes with sleeping); null means all disks.
-  void predict(Disks& d, Spins* spins, const std::vector<std::int32_t>* awake = nullptr);
+  // Only the disks of `moving` (AllDisks, or the awake ListedDisks) are integrated; `spins` is
+  // null in scenes without rotation.
+  template <class Moving>
+  void predict(Disks& d, Spins* spins, const Moving& moving);
   // Gear: correction from the new accelerations. Verlet: the second half kick.
-  void correct(Disks& d, Spins* spins, const std::vector<std::int32_t>* awake = nullptr);
+  template <class Moving>
+  void correct(Disks& d, Spins* spins, const Moving& moving);
   // Restarts a disk from rest (it fell asleep).
   void zero_history(std::int32_t disk);
 
@@ -51,11 +54,6 @@ class Integrator {
   const GearHistory& rotation_history() const { return rotation_; }
 
  private:
-  template <class Range>
-  void predict_range(Disks& d, Spins* spins, const Range& range);
-  template <class Range>
-  void correct_range(Disks& d, Spins* spins, const Range& range);
-
   IntegratorChoice choice_;
   double dt_;
   GearHistory translation_, rotation_;

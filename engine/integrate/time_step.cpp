@@ -66,13 +66,28 @@ TestSystem test_system(const IntegratorChoice& choice, const PairKind& kind) {
   return s;
 }
 
+// The corrector coefficients of gear.hpp, for a q known only at run time.
 Eigen::VectorXd gear_coefficient_vector(int q) {
-  static const double coeff[4][6] = {{0, 1, 1},
-                                     {1.0 / 6, 5.0 / 6, 1, 1.0 / 3},
-                                     {19.0 / 120, 3.0 / 4, 1, 1.0 / 2, 1.0 / 12},
-                                     {3.0 / 16, 251.0 / 360, 1, 11.0 / 18, 1.0 / 6, 1.0 / 60}};
   Eigen::VectorXd c(q);
-  for (int i = 0; i < q; ++i) c[i] = coeff[q - 3][i];
+  auto fill = [&](const auto& coeff) {
+    for (int i = 0; i < q; ++i) c[i] = coeff[static_cast<std::size_t>(i)];
+  };
+  switch (q) {
+    case 3:
+      fill(gear_coefficients<3>());
+      break;
+    case 4:
+      fill(gear_coefficients<4>());
+      break;
+    case 5:
+      fill(gear_coefficients<5>());
+      break;
+    case 6:
+      fill(gear_coefficients<6>());
+      break;
+    default:
+      throw std::logic_error("Gear values out of range");
+  }
   return c;
 }
 

@@ -13,11 +13,10 @@
 
 namespace sandpile {
 
-// disk_pair(i, j, offset, dist, overlap) with offset = x_i − x_j; platform_pair(k, offset, dist,
-// overlap) with offset from platform disk to disk k. Only pairs with overlap > 0.
-template <class DiskPair, class PlatformPair>
-void for_each_overlap(const World& w, const VerletList& list, DiskPair&& disk_pair,
-                      PlatformPair&& platform_pair) {
+// disk_pair(i, j, offset, dist, overlap) with offset = x_i − x_j, for the listed disk pairs with
+// overlap > 0.
+template <class DiskPair>
+void for_each_disk_overlap(const World& w, const VerletList& list, DiskPair&& disk_pair) {
   const auto& d = w.disks;
   const auto& pairs = list.pairs();
   for (std::size_t p = 0; p < pairs.size(); ++p) {
@@ -26,7 +25,14 @@ void for_each_overlap(const World& w, const VerletList& list, DiskPair&& disk_pa
     const double dist = offset.norm(), overlap = d.radius[i] + d.radius[j] - dist;
     if (overlap > 0) disk_pair(i, j, offset, dist, overlap);
   }
+}
+
+// platform_pair(k, offset, dist, overlap) with offset from the platform disk to disk k.
+template <class PlatformPair>
+void for_each_platform_overlap(const World& w, const VerletList& list,
+                               PlatformPair&& platform_pair) {
   if (!w.platform) return;
+  const auto& d = w.disks;
   const auto& pp = list.platform_pairs();
   const auto& px = w.platform->x();
   const auto& pr = w.platform->radius();
@@ -37,6 +43,13 @@ void for_each_overlap(const World& w, const VerletList& list, DiskPair&& disk_pa
     const double dist = std::hypot(offset.x(), offset.y()), overlap = d.radius[k] + pr[q] - dist;
     if (overlap > 0) platform_pair(k, offset, dist, overlap);
   }
+}
+
+template <class DiskPair, class PlatformPair>
+void for_each_overlap(const World& w, const VerletList& list, DiskPair&& disk_pair,
+                      PlatformPair&& platform_pair) {
+  for_each_disk_overlap(w, list, disk_pair);
+  for_each_platform_overlap(w, list, platform_pair);
 }
 
 }  // namespace sandpile

@@ -1,40 +1,31 @@
 #include "engine/neighbors/verlet_list.hpp"
 
-#include "engine/state/disk_range.hpp"
-
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
 namespace sandpile {
 
-bool VerletList::update(const World& world, bool with_platform,
-                        const std::vector<std::uint8_t>* asleep,
-                        const std::vector<std::int32_t>* awake) {
+template <class Moving>
+bool VerletList::update(const World& world, bool with_platform, const Moving& moving) {
   const auto& x = world.disks.position;
   bool need = !valid_ || x.cols() != reference_.cols();
   if (!need) {
     const double limit = 0.25 * skin_ * skin_;
     double worst = 0;
-    auto check = [&](std::int32_t k) {
+    for_each_disk(moving, [&](std::int32_t k) {
       worst = std::max(worst, (x.col(k) - reference_.col(k)).squaredNorm());
-    };
-    if (awake)
-      for_each_disk(ListedDisks{awake}, check);
-    else
-      for_each_disk(AllDisks{static_cast<std::int32_t>(x.cols())}, check);
+    });
     // NaN compares false everywhere: catch it here, where every position is read anyway.
     finite_ = std::isfinite(worst);
     need = !(worst <= limit);
   }
   if (!need) return false;
-  rebuild(world, with_platform, asleep, awake);
+  rebuild(world, with_platform, moving);
   return true;
 }
 
-void VerletList::rebuild(const World& world, bool with_platform,
-                         const std::vector<std::uint8_t>* asleep,
-                         const std::vector<std::int32_t>* awake) {
+bool VerletList::bin(const World& world) {
   const auto& d = world.disks;
   const auto n = d.size();
   reference_ = d.position;
@@ -43,7 +34,7 @@ void VerletList::rebuild(const World& world, bool with_platform,
   pairs_.clear();
   platform_pairs_.clear();
   finite_ = d.position.allFinite();
-  if (n == 0 || !finite_) return;
+  if (n == 0 || !finite_) return false;
 
   const double r_max = d.radius.maxCoeff();
   const Eigen::Vector2d lo = d.position.rowwise().minCoeff();
@@ -73,38 +64,24 @@ void VerletList::rebuild(const World& world, bool with_platform,
   for (std::int64_t c = 0; c < cells; ++c)
     cell_start_[static_cast<std::size_t>(c + 1)] += cell_start_[static_cast<std::size_t>(c)];
   cell_disks_.resize(static_cast<std::size_t>(n));
-  {
-    std::vector<std::int32_t> fill(cell_start_.begin(), cell_start_.end() - 1);
-    for (std::int32_t k = 0; k < n; ++k)
-      cell_disks_[static_cast<std::size_t>(
-          fill[static_cast<std::size_t>(disk_cell_[static_cast<std::size_t>(k)])]++)] = k;
-  }
+  std::vector<std::int32_t> fill(cell_start_.begin(), cell_start_.end() - 1);
+  for (std::int32_t k = 0; k < n; ++k)
+    cell_disks_[static_cast<std::size_t>(
+        fill[static_cast<std::size_t>(disk_cell_[static_cast<std::size_t>(k)])]++)] = k;
+  return true;
+}
 
-  if (awake && asleep && static_cast<std::int32_t>(awake->size()) < n) {
-    // With sleeping, only pairs with an awake disk are wanted: search around the awake disks
-    // alone, so a rebuild costs the binning of N disks plus the neighbours of the awake ones,
-    // and a heap of sleepers is never searched pair by pair. (With nobody asleep the search
-    // below lists the pairs in the same order as a scene without sleeping.)
-    for (const auto k : *awake) {
-      search_around(world, k, [&](std::int32_t j) {
-        // Two awake disks: listed once, from the smaller index.
-        return j != k && ((*asleep)[static_cast<std::size_t>(j)] || k < j);
-      });
-      if (with_platform && world.platform) add_platform_pairs(world, k);
-    }
-    set_fixed_body_masses(world, *asleep);
-    return;
-  }
-  auto consider = [&](std::int32_t i, std::int32_t j) {
-    if (asleep && (*asleep)[static_cast<std::size_t>(i)] && (*asleep)[static_cast<std::size_t>(j)])
-      return;
-    add_pair(world, i, j);
-  };
-  // Half stencil: each unordered pair of cells is visited once.
+// Every pair of disks within reach, through the grid with a half stencil (each unordered pair
+// of cells visited once), for which keep(i, j) holds.
+template <class Keep>
+void VerletList::search_grid(const World& world, Keep&& keep) {
   constexpr std::int64_t stencil[4][2] = {{1, 0}, {-1, 1}, {0, 1}, {1, 1}};
-  for (std::int64_t cy = 0; cy < ny; ++cy)
-    for (std::int64_t cx = 0; cx < nx; ++cx) {
-      const auto c = static_cast<std::size_t>(cy * nx + cx);
+  auto consider = [&](std::int32_t i, std::int32_t j) {
+    if (keep(i, j)) add_pair(world, i, j);
+  };
+  for (std::int64_t cy = 0; cy < ny_; ++cy)
+    for (std::int64_t cx = 0; cx < nx_; ++cx) {
+      const auto c = static_cast<std::size_t>(cy * nx_ + cx);
       const auto b = cell_start_[c], e = cell_start_[c + 1];
       for (auto a = b; a < e; ++a)
         for (auto a2 = a + 1; a2 < e; ++a2)
@@ -112,16 +89,47 @@ void VerletList::rebuild(const World& world, bool with_platform,
                    cell_disks_[static_cast<std::size_t>(a2)]);
       for (const auto& s : stencil) {
         const auto ox = cx + s[0], oy = cy + s[1];
-        if (ox < 0 || ox >= nx || oy >= ny) continue;
-        const auto o = static_cast<std::size_t>(oy * nx + ox);
+        if (ox < 0 || ox >= nx_ || oy >= ny_) continue;
+        const auto o = static_cast<std::size_t>(oy * nx_ + ox);
         for (auto a = b; a < e; ++a)
           for (auto a2 = cell_start_[o]; a2 < cell_start_[o + 1]; ++a2)
             consider(cell_disks_[static_cast<std::size_t>(a)],
                      cell_disks_[static_cast<std::size_t>(a2)]);
       }
     }
-  if (with_platform && world.platform) rebuild_platform_pairs(world, asleep);
-  if (asleep) set_fixed_body_masses(world, *asleep);
+}
+
+void VerletList::rebuild(const World& world, bool with_platform, const AllDisks&) {
+  if (!bin(world)) return;
+  search_grid(world, [](std::int32_t, std::int32_t) { return true; });
+  if (with_platform && world.platform)
+    for (std::int32_t k = 0; k < world.disks.size(); ++k) add_platform_pairs(world, k);
+}
+
+void VerletList::rebuild(const World& world, bool with_platform, const ListedDisks& awake) {
+  if (!bin(world)) return;
+  const auto n = world.disks.size();
+  if (static_cast<std::int32_t>(awake.list->size()) < n) {
+    // Only pairs with an awake disk are wanted: search around the awake disks alone, so a
+    // rebuild costs the binning of N disks plus the neighbours of the awake ones, and a heap of
+    // sleepers is never searched pair by pair. (With nobody asleep the grid search lists the
+    // pairs in the same order as a scene without sleeping.)
+    for (const auto k : *awake.list) {
+      search_around(world, k, [&](std::int32_t j) {
+        // Two awake disks: listed once, from the smaller index.
+        return j != k && (!awake.contains(j) || k < j);
+      });
+      if (with_platform && world.platform) add_platform_pairs(world, k);
+    }
+  } else {
+    search_grid(world, [&](std::int32_t i, std::int32_t j) {
+      return awake.contains(i) || awake.contains(j);
+    });
+    if (with_platform && world.platform)
+      for (std::int32_t k = 0; k < n; ++k)
+        if (awake.contains(k)) add_platform_pairs(world, k);  // a sleeping disk feels no force
+  }
+  set_fixed_body_masses(world, awake);
 }
 
 template <class Want>
@@ -148,15 +156,6 @@ void VerletList::add_pair(const World& world, std::int32_t i, std::int32_t j) {
   }
 }
 
-void VerletList::rebuild_platform_pairs(const World& world,
-                                        const std::vector<std::uint8_t>* asleep) {
-  for (std::int32_t k = 0; k < world.disks.size(); ++k) {
-    if (asleep && (*asleep)[static_cast<std::size_t>(k)])
-      continue;  // a sleeping disk feels no force
-    add_platform_pairs(world, k);
-  }
-}
-
 void VerletList::add_platform_pairs(const World& world, std::int32_t k) {
   const auto& d = world.disks;
   const auto& p = *world.platform;
@@ -175,26 +174,25 @@ void VerletList::add_platform_pairs(const World& world, std::int32_t k) {
   }
 }
 
-void VerletList::set_fixed_body_masses(const World& world,
-                                       const std::vector<std::uint8_t>& asleep) {
+void VerletList::set_fixed_body_masses(const World& world, const ListedDisks& awake) {
   if (!valid_) return;  // the next rebuild sets them
   const auto& d = world.disks;
   for (std::size_t p = 0; p < pairs_.size(); ++p) {
     const auto i = pairs_.first[p], j = pairs_.second[p];
-    const bool si = asleep[static_cast<std::size_t>(i)] != 0;
-    const bool sj = asleep[static_cast<std::size_t>(j)] != 0;
+    const bool si = !awake.contains(i);
+    const bool sj = !awake.contains(j);
     pairs_.effective_mass[p] = si   ? d.mass[j]
                                : sj ? d.mass[i]
                                     : 1.0 / (d.inv_mass[i] + d.inv_mass[j]);
   }
 }
 
-void VerletList::drop_sleeping(const std::vector<std::uint8_t>& asleep) {
+void VerletList::drop_sleeping(const ListedDisks& awake) {
   if (!valid_) return;
   std::size_t out = 0;
   for (std::size_t p = 0; p < pairs_.size(); ++p) {
     const auto i = pairs_.first[p], j = pairs_.second[p];
-    if (asleep[static_cast<std::size_t>(i)] && asleep[static_cast<std::size_t>(j)]) continue;
+    if (!awake.contains(i) && !awake.contains(j)) continue;
     pairs_.first[out] = i;
     pairs_.second[out] = j;
     pairs_.effective_mass[out] = pairs_.effective_mass[p];
@@ -205,7 +203,7 @@ void VerletList::drop_sleeping(const std::vector<std::uint8_t>& asleep) {
   pairs_.effective_mass.resize(out);
   out = 0;
   for (std::size_t p = 0; p < platform_pairs_.size(); ++p) {
-    if (asleep[static_cast<std::size_t>(platform_pairs_.disk[p])]) continue;
+    if (!awake.contains(platform_pairs_.disk[p])) continue;
     platform_pairs_.disk[out] = platform_pairs_.disk[p];
     platform_pairs_.platform[out] = platform_pairs_.platform[p];
     ++out;
@@ -215,22 +213,24 @@ void VerletList::drop_sleeping(const std::vector<std::uint8_t>& asleep) {
 }
 
 void VerletList::add_woken(const World& world, bool with_platform,
-                           const std::vector<std::int32_t>& woken,
-                           const std::vector<std::uint8_t>& asleep) {
+                           const std::vector<std::int32_t>& woken, const ListedDisks& awake) {
   // A build that has not happened yet, or is due (new disks), finds the pairs by itself.
   if (!valid_ || world.disks.size() != reference_.cols()) return;
-  woken_flag_.resize(asleep.size(), 0);  // all zero between calls
+  woken_flag_.resize(static_cast<std::size_t>(world.disks.size()), 0);  // all zero between calls
   for (const auto k : woken) woken_flag_[static_cast<std::size_t>(k)] = 1;
   for (const auto k : woken) {
     search_around(world, k, [&](std::int32_t j) {
       // Pairs with disks awake all along are listed already; a pair of two woken disks is
       // added once.
       const bool j_woken = woken_flag_[static_cast<std::size_t>(j)] != 0;
-      return j != k && (asleep[static_cast<std::size_t>(j)] || j_woken) && !(j_woken && j < k);
+      return j != k && (!awake.contains(j) || j_woken) && !(j_woken && j < k);
     });
     if (with_platform && world.platform) add_platform_pairs(world, k);
   }
   for (const auto k : woken) woken_flag_[static_cast<std::size_t>(k)] = 0;
 }
+
+template bool VerletList::update(const World&, bool, const AllDisks&);
+template bool VerletList::update(const World&, bool, const ListedDisks&);
 
 }  // namespace sandpile

@@ -8,6 +8,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "engine/state/disk_range.hpp"
 #include "engine/state/world.hpp"
 
 namespace sandpile {
@@ -37,28 +38,27 @@ class VerletList {
  public:
   explicit VerletList(double skin_m) : skin_(skin_m) {}
 
-  // Rebuilds when forced, when the disk count changed, or when a disk moved more than half
-  // the skin since the last build. Returns true on a rebuild.
-  // With sleeping, `asleep` flags the sleeping disks and `awake` lists the others: only awake
-  // disks can move, and pairs of two sleeping disks are left out.
-  bool update(const World& world, bool with_platform,
-              const std::vector<std::uint8_t>* asleep = nullptr,
-              const std::vector<std::int32_t>* awake = nullptr);
+  // Rebuilds when forced, when the disk count changed, or when a disk of `moving` moved more
+  // than half the skin since the last build. Returns true on a rebuild. `moving` is AllDisks,
+  // or with sleeping the awake disks (ListedDisks): only they can move, and pairs of two disks
+  // outside the set are left out.
+  template <class Moving>
+  bool update(const World& world, bool with_platform, const Moving& moving);
   void invalidate() { valid_ = false; }
 
   // Sleeping, between rebuilds, at a cost of the disks concerned rather than of all N:
   // grains fell asleep, so the pairs that now join two sleeping disks (and the platform pairs
   // of sleeping disks) go; …
-  void drop_sleeping(const std::vector<std::uint8_t>& asleep);
+  void drop_sleeping(const ListedDisks& awake);
   // … disks woke, so their pairs with disks that were asleep until now come in, found through
   // the grid of the last build (a sleeping disk has not moved since, and the pair test uses the
-  // build's positions, as a rebuild would). `asleep` is the state after the wake.
+  // build's positions, as a rebuild would). `awake` is the set after the wake.
   void add_woken(const World& world, bool with_platform, const std::vector<std::int32_t>& woken,
-                 const std::vector<std::uint8_t>& asleep);
+                 const ListedDisks& awake);
   // A sleeping disk is a fixed body to an awake one, as the platform is: m_eff of such a pair
   // is the awake disk's mass (SPEC 2.5), not the reduced mass of two free disks. Called after
-  // every change of `asleep`; O(pairs).
-  void set_fixed_body_masses(const World& world, const std::vector<std::uint8_t>& asleep);
+  // every change of the awake set; O(pairs).
+  void set_fixed_body_masses(const World& world, const ListedDisks& awake);
 
   const PairList& pairs() const { return pairs_; }
   const PlatformPairList& platform_pairs() const { return platform_pairs_; }
@@ -77,9 +77,12 @@ class VerletList {
   }
 
  private:
-  void rebuild(const World& world, bool with_platform, const std::vector<std::uint8_t>* asleep,
-               const std::vector<std::int32_t>* awake);
-  void rebuild_platform_pairs(const World& world, const std::vector<std::uint8_t>* asleep);
+  void rebuild(const World& world, bool with_platform, const AllDisks& all);
+  void rebuild(const World& world, bool with_platform, const ListedDisks& awake);
+  // Bins every disk into the grid; false when a position is not finite.
+  bool bin(const World& world);
+  template <class Keep>
+  void search_grid(const World& world, Keep&& keep);
   void add_platform_pairs(const World& world, std::int32_t k);
   void add_pair(const World& world, std::int32_t i, std::int32_t j);
   // Adds (k, j) for the disks j in k's cell and the eight around it for which want(j) holds.

@@ -1,24 +1,14 @@
 // The scene catalogue: the one place that maps a scene's effect set to an instantiated
 // Scene<...>. Every valid set is compiled once; an impossible one is refused with a reason.
-#include <fmt/format.h>
-#include <array>
-
 #include "engine/scene/catalogue.hpp"
+
 #include "engine/scene/catalogue_types.hpp"
 #include "engine/scene/scene_error.hpp"
 
 namespace sandpile {
 
 std::string invalid_effect_reason(unsigned mask, GrainModel model) {
-  if ((mask & effect_removal) && !(mask & effect_platform))
-    return "removal needs a finite platform: add \"platform\" and set platform.kind = \"finite\"";
-  if ((mask & effect_walls) && (mask & effect_platform))
-    return "walls and platform cannot be combined";
-  if (model == GrainModel::disk && (mask & effect_springs))
-    return "springs belong to composite grains; round disks (model = \"disk\") have none";
-  if (model == GrainModel::composite && !(mask & effect_springs))
-    return "composite grains need \"springs\" to hold their five disks together";
-  return {};
+  return std::string(effect_conflict(mask, model));
 }
 
 std::unique_ptr<Runner> make_runner(const SceneConfig& c) {

@@ -4,7 +4,8 @@
 namespace sandpile::catalogue_detail {
 
 Factory sleeping_factory(unsigned mask) {
-  static constexpr auto factories = table<64u>(std::make_integer_sequence<unsigned, half_masks>{});
+  static constexpr auto factories =
+      table<half_masks>(std::make_integer_sequence<unsigned, half_masks>{});
   return factories[mask % half_masks];
 }
 

@@ -1,5 +1,6 @@
 // The kinds of pair a scene can produce, with the lightest disks its size law allows: the
-// input of the automatic time step and of the stability check (SPEC 3).
+// input of the automatic time step and of the stability check (SPEC 3). Each effect states its
+// own kinds (add_pair_kinds); this file finds the masses they are made of.
 #pragma once
 
 #include <vector>
@@ -10,6 +11,10 @@
 namespace sandpile {
 
 std::vector<PairKind> pair_kinds(const SceneConfig& config);
+
+// The step of the scene (engine/integrate/step_choice.hpp); throws SceneError for a scene with
+// nothing in it or a user step above the stability bound.
+double scene_dt(const SceneConfig& config);
 
 // Smallest and largest size the clipped Gaussian can draw (L or r, m).
 double min_size(const GrainParams& g);

@@ -1,33 +1,60 @@
-// Scene<Effects...>: the compile-time list of effects a scene computes. The simulation asks
-// `has<E>` with if constexpr, so an effect left out has no state and no cost; rotation
-// state exists only if an effect in the list needs it.
+// Scene<Effects...>: the compile-time list of effects a scene computes, a sublist of
+// AllEffects in its order. The simulation folds over it (for_each), so an effect left out has
+// no state and no cost; rotation state exists only if an effect in the list needs it.
 #pragma once
 
 #include <array>
 #include <string_view>
 #include <type_traits>
 
-#include "engine/effects/coulomb_friction.hpp"
-#include "engine/effects/edge_removal.hpp"
-#include "engine/effects/grain_springs.hpp"
-#include "engine/effects/gravity.hpp"
-#include "engine/effects/normal_contact.hpp"
+#include "engine/effects/effect_list.hpp"
 #include "engine/effects/pair_laws.hpp"
-#include "engine/effects/platform_contact.hpp"
-#include "engine/effects/walls.hpp"
 
 namespace sandpile {
+
+namespace scene_detail {
+template <class Acc, class... Es>
+struct CollectLaws {
+  using type = Acc;
+};
+template <class... Ls, class E, class... Es>
+struct CollectLaws<PairLaws<Ls...>, E, Es...> {
+  using type =
+      typename CollectLaws<std::conditional_t<PairLaw<E>, PairLaws<Ls..., E>, PairLaws<Ls...>>,
+                           Es...>::type;
+};
+}  // namespace scene_detail
 
 template <class... Effects>
 struct Scene {
   template <class E>
   static constexpr bool has = (std::is_same_v<E, Effects> || ...);
-  static constexpr bool needs_rotation = (Effects::needs_rotation || ...);
+  static constexpr bool needs_rotation = (effect_needs_rotation<Effects>() || ...);
   static constexpr std::array<std::string_view, sizeof...(Effects)> names{Effects::name...};
 
-  // The pair laws in the order they must run (friction reads the normal force).
-  using Laws = std::conditional_t<has<CoulombFriction>, PairLaws<NormalContact, CoulombFriction>,
-                                  PairLaws<NormalContact>>;
+  // The pair laws, in list order (friction reads the normal force, so it comes after).
+  using Laws = typename scene_detail::CollectLaws<PairLaws<>, Effects...>::type;
+
+  // f.template operator()<E>() for each effect, in list order.
+  template <class F>
+  static void for_each(F&& f) {
+    (f.template operator()<Effects>(), ...);
+  }
+};
+
+// The Scene<...> of the effects of AllEffects that are on in `mask`.
+template <unsigned Mask, class Acc = Scene<>, class List = AllEffects>
+struct SceneOfMask;
+template <unsigned Mask, class... Ss>
+struct SceneOfMask<Mask, Scene<Ss...>, EffectList<>> {
+  using type = Scene<Ss...>;
+};
+template <unsigned Mask, class... Ss, class E, class... Es>
+struct SceneOfMask<Mask, Scene<Ss...>, EffectList<E, Es...>> {
+  using type =
+      typename SceneOfMask<Mask,
+                           std::conditional_t<effect_on<E>(Mask), Scene<Ss..., E>, Scene<Ss...>>,
+                           EffectList<Es...>>::type;
 };
 
 }  // namespace sandpile

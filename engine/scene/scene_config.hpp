@@ -9,27 +9,12 @@
 #include <string>
 #include <vector>
 
-#include "engine/effects/sleeping.hpp"
-#include "engine/effects/walls.hpp"
+#include "engine/effects/effect_list.hpp"
 #include "engine/integrate/integrator.hpp"
 #include "engine/state/material.hpp"
 #include "engine/state/platform.hpp"
 
 namespace sandpile {
-
-enum class GrainModel { disk, composite };
-
-// Effect bits of a scene; the catalogue maps each valid set to one Scene<...> type.
-enum EffectBit : unsigned {
-  effect_gravity = 1u << 0,
-  effect_friction = 1u << 1,
-  effect_springs = 1u << 2,
-  effect_platform = 1u << 3,
-  effect_removal = 1u << 4,
-  effect_walls = 1u << 5,
-  effect_sleeping = 1u << 6,
-};
-inline constexpr unsigned effect_contact_required = 0;  // contact is implied by every scene
 
 struct GrainParams {
   double size_m = 3e-3;          // composite: mean L; disk: mean radius r̄ (SPEC 2.4)
@@ -77,7 +62,7 @@ struct BodySpec {
 struct SceneConfig {
   std::string source = "<scene>";  // file the scene came from, for messages
   GrainModel model = GrainModel::composite;
-  unsigned effects = 0;  // EffectBit set
+  unsigned effects = 0;  // mask of effect_bit<E>() (effect_list.hpp); contact is implied
   IntegratorChoice integrator;
   std::optional<double> dt_s;  // user step; otherwise contact time / steps_per_contact
   double steps_per_contact = 20;
@@ -94,7 +79,7 @@ struct SceneConfig {
   std::vector<BodySpec> bodies;
   std::optional<double> run_until_s;  // explicit-body protocol
 
-  bool has(EffectBit b) const { return (effects & b) != 0; }
+  bool has(unsigned bit) const { return (effects & bit) != 0; }
   bool drops() const { return drop.grains > 0; }
   // The grain size a physicist quotes: L for composite grains, the diameter for disks.
   double mean_grain_size_m() const {

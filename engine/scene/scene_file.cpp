@@ -27,11 +27,12 @@ void read_scene_section(TableReader& t, SceneConfig& c, std::string& integrator,
     for (const auto& e : *effects) {
       const auto it = std::find_if(effect_names.begin(), effect_names.end(),
                                    [&](const auto& n) { return n.name == e; });
-      if (it == effect_names.end())
-        t.fail("effects", fmt::format("effects among gravity, contact, friction, springs, "
-                                      "platform, removal, walls, sleeping; "
-                                      "got \"{}\"",
-                                      e));
+      if (it == effect_names.end()) {
+        std::string known;
+        for (const auto& n : effect_names)
+          known += fmt::format("{}{}", known.empty() ? "" : ", ", n.name);
+        t.fail("effects", fmt::format("effects among {}; got \"{}\"", known, e));
+      }
       if (it->bit == 0) contact = true;
       c.effects |= it->bit;
     }

@@ -98,4 +98,80 @@ class ByteReader {
   std::size_t pos_ = 0;
 };
 
+// One description of a state for both directions: a describe(archive, …) function lists the
+// fields once, in order, and runs with a SaveArchive to write a checkpoint and a LoadArchive
+// to read it back, so the two cannot drift apart. Fields are passed as lvalues; a SaveArchive
+// only reads them.
+class SaveArchive {
+ public:
+  static constexpr bool saving = true;
+  explicit SaveArchive(ByteWriter& out) : out_(out) {}
+  void tag(std::uint32_t t) { out_.tag(t); }
+  // A count the reader checks against its own (`what` names it in the error).
+  template <class T>
+  void expect(const T& n, const char*) {
+    out_.value(n);
+  }
+  // An object with save(ByteWriter&) const and load(ByteReader&).
+  template <class T>
+  void object(const T& o) {
+    o.save(out_);
+  }
+  template <class T>
+  void value(const T& v) {
+    out_.value(v);
+  }
+  template <class T>
+  void vector(const std::vector<T>& v) {
+    out_.vector(v);
+  }
+  template <class T>
+  void vectors(const std::vector<std::vector<T>>& vs) {
+    out_.value<std::uint64_t>(vs.size());
+    for (const auto& v : vs) out_.vector(v);
+  }
+  template <class M>
+  void eigen(const M& m) {
+    out_.eigen(m);
+  }
+
+ private:
+  ByteWriter& out_;
+};
+
+class LoadArchive {
+ public:
+  static constexpr bool saving = false;
+  explicit LoadArchive(ByteReader& in) : in_(in) {}
+  void tag(std::uint32_t t) { in_.tag(t); }
+  template <class T>
+  void expect(const T& n, const char* what) {
+    if (in_.value<T>() != n) throw std::runtime_error(std::string("checkpoint: ") + what);
+  }
+  template <class T>
+  void object(T& o) {
+    o.load(in_);
+  }
+  template <class T>
+  void value(T& v) {
+    v = in_.value<T>();
+  }
+  template <class T>
+  void vector(std::vector<T>& v) {
+    v = in_.vector<T>();
+  }
+  template <class T>
+  void vectors(std::vector<std::vector<T>>& vs) {
+    vs.resize(in_.value<std::uint64_t>());
+    for (auto& v : vs) v = in_.vector<T>();
+  }
+  template <class M>
+  void eigen(M& m) {
+    in_.eigen(m);
+  }
+
+ private:
+  ByteReader& in_;
+};
+
 }  // namespace sandpile

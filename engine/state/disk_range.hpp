@@ -1,5 +1,6 @@
-// Which disks a loop visits: all of them, or only the awake ones of a scene with sleeping.
-// Loops take the range as a type, so scenes without sleeping keep their plain loops.
+// Which disks (and grains) a loop visits: all of them, or only the awake ones of a scene with
+// sleeping (Box2D's awake set). Loops take the range as a type, so scenes without sleeping
+// keep their plain loops and no stage is handed a pointer that may be null.
 #pragma once
 
 #include <cstdint>
@@ -9,9 +10,23 @@ namespace sandpile {
 
 struct AllDisks {
   std::int32_t count;
+  bool contains(std::int32_t) const { return true; }
+  std::size_t size() const { return static_cast<std::size_t>(count); }
 };
 
+// The listed disks; `left_out` flags, per disk, those not in the list (the sleeping ones).
 struct ListedDisks {
+  const std::vector<std::int32_t>* list;
+  const std::vector<std::uint8_t>* left_out = nullptr;
+  bool contains(std::int32_t k) const { return !(*left_out)[static_cast<std::size_t>(k)]; }
+  std::size_t size() const { return list->size(); }
+};
+
+struct AllGrains {
+  std::int32_t count;
+};
+
+struct ListedGrains {
   const std::vector<std::int32_t>* list;
 };
 

@@ -7,6 +7,9 @@
 
 namespace sandpile {
 
+// The two grain models: five-disk composite grains (Eq. 1–6) and round disks (SPEC 2.3).
+enum class GrainModel { disk, composite };
+
 struct Grain {
   std::int32_t first_disk = 0;  // disks first_disk .. first_disk + disk_count − 1
   std::int32_t disk_count = 0;  // 5 for a composite grain, 1 for a round grain

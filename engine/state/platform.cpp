@@ -64,18 +64,28 @@ std::size_t Platform::lower_index(double lo_m) const {
   return static_cast<std::size_t>(std::lower_bound(x_.begin(), x_.end(), lo_m) - x_.begin());
 }
 
+template <class Self, class Archive>
+void Platform::describe(Self& p, Archive& a) {
+  a.vector(p.x_);
+  a.vector(p.radius_);
+  a.value(p.max_radius_);
+  if constexpr (Archive::saving) {
+    a.vector(p.rng_.state());
+  } else {
+    std::vector<unsigned char> state;
+    a.vector(state);
+    p.rng_.set_state(state);
+  }
+}
+
 void Platform::save(ByteWriter& out) const {
-  out.vector(x_);
-  out.vector(radius_);
-  out.value(max_radius_);
-  out.vector(rng_.state());
+  SaveArchive a(out);
+  describe(*this, a);
 }
 
 void Platform::load(ByteReader& in) {
-  x_ = in.vector<double>();
-  radius_ = in.vector<double>();
-  max_radius_ = in.value<double>();
-  rng_.set_state(in.vector<unsigned char>());
+  LoadArchive a(in);
+  describe(*this, a);
 }
 
 }  // namespace sandpile

@@ -47,6 +47,8 @@ class Platform {
   void load(class ByteReader& in);
 
  private:
+  template <class Self, class Archive>
+  static void describe(Self& p, Archive& a);
   double draw_radius();
   void add_right();
   void add_left();

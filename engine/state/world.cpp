@@ -49,46 +49,38 @@ std::vector<std::int32_t> World::remove_grains(const std::vector<bool>& remove_g
   return kept;
 }
 
+namespace {
+// The checkpoint fields of a world, for both directions (byte_codec.hpp).
+template <class W, class Archive>
+void describe(W& w, Archive& a) {
+  a.tag(0x574F524Cu);  // "WORL"
+  a.eigen(w.disks.position);
+  a.eigen(w.disks.velocity);
+  a.eigen(w.disks.force);
+  a.eigen(w.disks.radius);
+  a.eigen(w.disks.mass);
+  a.eigen(w.disks.inv_mass);
+  a.vector(w.disks.grain);
+  a.vector(w.grains);
+  a.vector(w.springs.first);
+  a.vector(w.springs.second);
+  a.vector(w.springs.rest_length);
+  a.vector(w.springs.effective_mass);
+  a.value(w.time_s);
+  a.value(w.grains_created);
+  a.expect(static_cast<std::uint8_t>(w.platform ? 1 : 0), "platform does not match the scene");
+  if (w.platform) a.object(*w.platform);
+}
+}  // namespace
+
 void World::save(ByteWriter& out) const {
-  out.tag(0x574F524Cu);  // "WORL"
-  out.eigen(disks.position);
-  out.eigen(disks.velocity);
-  out.eigen(disks.force);
-  out.eigen(disks.radius);
-  out.eigen(disks.mass);
-  out.eigen(disks.inv_mass);
-  out.vector(disks.grain);
-  out.vector(grains);
-  out.vector(springs.first);
-  out.vector(springs.second);
-  out.vector(springs.rest_length);
-  out.vector(springs.effective_mass);
-  out.value(time_s);
-  out.value(grains_created);
-  out.value<std::uint8_t>(platform ? 1 : 0);
-  if (platform) platform->save(out);
+  SaveArchive a(out);
+  describe(*this, a);
 }
 
 void World::load(ByteReader& in) {
-  in.tag(0x574F524Cu);
-  in.eigen(disks.position);
-  in.eigen(disks.velocity);
-  in.eigen(disks.force);
-  in.eigen(disks.radius);
-  in.eigen(disks.mass);
-  in.eigen(disks.inv_mass);
-  disks.grain = in.vector<std::int32_t>();
-  grains = in.vector<Grain>();
-  springs.first = in.vector<std::int32_t>();
-  springs.second = in.vector<std::int32_t>();
-  springs.rest_length = in.vector<double>();
-  springs.effective_mass = in.vector<double>();
-  time_s = in.value<double>();
-  grains_created = in.value<std::int64_t>();
-  const bool has_platform = in.value<std::uint8_t>() != 0;
-  if (has_platform != platform.has_value())
-    throw std::runtime_error("checkpoint: platform does not match the scene");
-  if (platform) platform->load(in);
+  LoadArchive a(in);
+  describe(*this, a);
 }
 
 }  // namespace sandpile

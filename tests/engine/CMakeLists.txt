@@ -12,6 +12,7 @@ sandpile_add_test(test_engine
     test_measure.cpp
     test_sleeping.cpp
     test_probe_measures.cpp
+    test_effect_list.cpp
   LIBS sandpile_engine
   LABELS engine)
 

@@ -4,7 +4,7 @@
 
 #include "engine/effects/disk_contact.hpp"
 #include "engine/effects/normal_contact.hpp"
-#include "engine/effects/sleeping.hpp"
+#include "engine/effects/sleep_state.hpp"
 #include "scene_fixtures.hpp"
 
 namespace sandpile {
@@ -113,8 +113,7 @@ std::vector<bool> woken_by_check(const World& w, const SleepParams& params) {
   state.grow(w);
   std::fill(state.grain_asleep().begin(), state.grain_asleep().end(), 1);
   state.rebuild_lists(w);
-  VerletList scratch(0.0);
-  state.wake_unbalanced(w, Material{}.normal_stiffness, false, scratch);
+  state.wake_unbalanced(w, Material{}.normal_stiffness, false);
   std::vector<bool> out;
   for (const auto a : state.grain_asleep()) out.push_back(a == 0);
   return out;
@@ -248,8 +247,7 @@ TEST_F(BalanceCheck, AGrainWokenOutOfBalanceStaysAwakeUntilTheDropEnds) {
   state.grow(w);
   std::fill(state.grain_asleep().begin(), state.grain_asleep().end(), 1);
   state.rebuild_lists(w);
-  VerletList scratch(0.0);
-  ASSERT_TRUE(state.wake_unbalanced(w, Material{}.normal_stiffness, false, scratch));
+  ASSERT_TRUE(state.wake_unbalanced(w, Material{}.normal_stiffness, false));
   Integrator integ(IntegratorChoice::parse("gear6"), 1e-6);
   integ.resize(w.disks.size(), false);
   w.disks.force.setZero();   // in balance, so only the hold can keep it awake
@@ -285,8 +283,7 @@ bool wakes_on_uneven_corners(double share_difference) {
   state.grow(w);
   state.grain_asleep()[0] = 1;
   state.rebuild_lists(w);
-  VerletList scratch(0.0);
-  return state.wake_unbalanced(w, k, true, scratch);
+  return state.wake_unbalanced(w, k, true);
 }
 
 TEST(BalanceCheckTorque, AGrainTippedOnItsCornersWakesAndOneEvenlyBorneDoesNot) {

@@ -1,4 +1,4 @@
-#include "engine/effects/sleeping.hpp"
+#include "engine/effects/sleep_state.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -91,12 +91,8 @@ bool SleepState::update(World& w, Spins* spins, Integrator& integ, double now_s)
     grain_asleep_[static_cast<std::size_t>(g)] = 1;
     since = -1;
     any = true;
-    for (std::int32_t k = gr.first_disk; k < gr.first_disk + gr.disk_count; ++k) {
-      d.velocity.col(k).setZero();
-      if (spins) spins->omega[k] = 0;
-      integ.zero_history(k);
-      disk_asleep_[static_cast<std::size_t>(k)] = 1;
-    }
+    for (std::int32_t k = gr.first_disk; k < gr.first_disk + gr.disk_count; ++k)
+      fall_asleep(k, w, spins, integ);
   }
   if (!any) return false;
   // O(awake), not O(N): the lists keep their order minus the new sleepers.
@@ -105,6 +101,19 @@ bool SleepState::update(World& w, Spins* spins, Integrator& integ, double now_s)
   std::erase_if(awake_disks_,
                 [&](std::int32_t k) { return disk_asleep_[static_cast<std::size_t>(k)]; });
   return true;
+}
+
+void SleepState::fall_asleep(std::int32_t k, World& w, Spins* spins, Integrator& integ) {
+  w.disks.velocity.col(k).setZero();
+  if (spins) spins->omega[k] = 0;
+  integ.zero_history(k);
+  disk_asleep_[static_cast<std::size_t>(k)] = 1;
+}
+
+void SleepState::wake(std::int32_t k) {
+  disk_asleep_[static_cast<std::size_t>(k)] = 0;
+  awake_disks_.push_back(k);
+  woken_disks_.push_back(k);
 }
 
 void SleepState::wake_request(std::int32_t disk, const World& w) {
@@ -142,11 +151,7 @@ bool SleepState::apply_wakes(const World& w) {
     quiet_since_[static_cast<std::size_t>(g)] = -1;
     awake_grains_.push_back(g);
     const auto& gr = w.grains[static_cast<std::size_t>(g)];
-    for (std::int32_t k = gr.first_disk; k < gr.first_disk + gr.disk_count; ++k) {
-      disk_asleep_[static_cast<std::size_t>(k)] = 0;
-      awake_disks_.push_back(k);
-      woken_disks_.push_back(k);
-    }
+    for (std::int32_t k = gr.first_disk; k < gr.first_disk + gr.disk_count; ++k) wake(k);
   }
   wake_.clear();
   return !woken_disks_.empty();
@@ -158,8 +163,7 @@ bool SleepState::wake_all(const World& w) {
   return apply_wakes(w);
 }
 
-bool SleepState::wake_unbalanced(const World& w, double stiffness, bool wall_floor,
-                                 VerletList& all_pairs) {
+bool SleepState::wake_unbalanced(const World& w, double stiffness, bool wall_floor) {
   const double b = params_.balance_fraction;
   if (params_.support_fraction <= 0 && b <= 0) return false;
   if (std::find(grain_asleep_.begin(), grain_asleep_.end(), 1) == grain_asleep_.end()) return false;
@@ -185,10 +189,10 @@ bool SleepState::wake_unbalanced(const World& w, double stiffness, bool wall_flo
     const Eigen::Vector2d arm = d.position.col(k) - centre.col(g);
     torque(g) += arm.x() * f.y() - arm.y() * f.x();
   };
-  all_pairs.invalidate();
-  all_pairs.update(w, w.platform.has_value());
+  support_pairs_.invalidate();
+  support_pairs_.update(w, w.platform.has_value(), AllDisks{d.size()});
   for_each_overlap(
-      w, all_pairs,
+      w, support_pairs_,
       [&](std::int32_t i, std::int32_t j, const Eigen::Vector2d& offset, double dist,
           double overlap) {
         if (d.grain[static_cast<std::size_t>(i)] == d.grain[static_cast<std::size_t>(j)] ||
@@ -219,6 +223,42 @@ bool SleepState::wake_unbalanced(const World& w, double stiffness, bool wall_flo
     }
   }
   return apply_wakes(w);
+}
+
+void SleepState::after_step(World& w, Spins* spins, Integrator& integ, VerletList& neighbors,
+                            bool with_platform, std::int64_t step) {
+  bool changed = false;
+  if (apply_wakes(w)) {
+    neighbors.add_woken(w, with_platform, woken_disks_, awake_disk_range());
+    changed = true;
+  }
+  if (step % check_steps_ == 0 && update(w, spins, integ, w.time_s)) {
+    neighbors.drop_sleeping(awake_disk_range());
+    changed = true;
+  }
+  if (changed) neighbors.set_fixed_body_masses(w, awake_disk_range());
+}
+
+SleepState::Settle SleepState::settle_check(const World& w, double stiffness, bool wall_floor) {
+  // A full settle window after the refresh time, in which its grains fall asleep.
+  if (w.time_s < awake_until_) return Settle::wait;
+  // The refresh comes first: the grains it sets moving must settle within this drop.
+  if (refresh_due_) {
+    refresh_due_ = false;
+    if (wake_all(w)) {
+      stay_awake_until(w.time_s + params_.refresh_time_s);
+      return Settle::woken;
+    }
+  }
+  return wake_unbalanced(w, stiffness, wall_floor) ? Settle::woken : Settle::ok;
+}
+
+void SleepState::restored(const World& w) {
+  if (params_.sleep_speed_m_s == 0) {
+    std::fill(grain_asleep_.begin(), grain_asleep_.end(), 0);
+    std::fill(quiet_since_.begin(), quiet_since_.end(), -1.0);
+  }
+  rebuild_lists(w);
 }
 
 }  // namespace sandpile
