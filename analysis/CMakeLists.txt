@@ -1,4 +1,5 @@
-# analysis/: shape geometry, fits and their uncertainties, plots, and the `analyze` subcommand.
+# analysis/: fits and their uncertainties, plots, and the `analyze` subcommand. The grain
+# geometry (shape value, density rule) is the engine's (engine/state/grain_geometry.hpp).
 add_library(sandpile_analysis STATIC
   block_average.cpp
   discrete_exponential.cpp
@@ -14,7 +15,6 @@ add_library(sandpile_analysis STATIC
   power_law_fit.cpp
   power_law_report.cpp
   replicates.cpp
-  shape.cpp
   two_sample.cpp
   trajectory_error.cpp
   waiting_times.cpp
@@ -25,5 +25,5 @@ add_library(sandpile_analysis STATIC
 # Headers are included as "analysis/xxx.hpp" from the repository root.
 target_include_directories(sandpile_analysis PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(sandpile_analysis
-  PUBLIC GSL::gsl Eigen3::Eigen fmt::fmt Threads::Threads CLI11::CLI11
+  PUBLIC sandpile_engine GSL::gsl Eigen3::Eigen fmt::fmt Threads::Threads CLI11::CLI11
   PRIVATE sandpile_warnings)

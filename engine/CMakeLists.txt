@@ -5,6 +5,7 @@ add_library(sandpile_engine STATIC
   state/world.cpp
   state/platform.cpp
   state/grain_builder.cpp
+  state/grain_geometry.cpp
   state/snapshot_of.cpp
   neighbors/verlet_list.cpp
   effects/sleeping.cpp

@@ -10,7 +10,7 @@
 #include "analysis/cli/analyze_subcommands.hpp"
 #include "analysis/cli/json_text.hpp"
 #include "analysis/plot.hpp"
-#include "analysis/shape.hpp"
+#include "engine/state/grain_geometry.hpp"
 
 namespace sandpile::analysis::cli {
 namespace {

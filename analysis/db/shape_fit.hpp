@@ -8,7 +8,7 @@
 #include <string>
 
 #include "analysis/linear_fit.hpp"
-#include "analysis/shape.hpp"
+#include "engine/state/grain_geometry.hpp"
 
 namespace sandpile::analysis::db {
 

@@ -10,7 +10,7 @@
 #include "analysis/db/shape_fit.hpp"
 #include "analysis/db/slope_ensemble.hpp"
 #include "analysis/reproduce/figure_sections.hpp"
-#include "analysis/shape.hpp"
+#include "engine/state/grain_geometry.hpp"
 
 namespace sandpile::reproduce {
 namespace {
@@ -34,7 +34,7 @@ FigureSection reproduce_fig10(const ReproduceContext& ctx) {
   spec.title = "Shape value S against L/r (Fig. 10, Eq. 14-16)";
   spec.x_label = "L/r";
   spec.y_label = "shape value S";
-  spec.caption = "geometry alone: analysis/shape.hpp";
+  spec.caption = "geometry alone: engine/state/grain_geometry.hpp";
   LineSeries lower{"L/r <= 9.657", {}, {}, {}, {}}, upper{"L/r >= 9.657", {}, {}, {}, {}};
   for (int i = 0; i <= 380; ++i) {
     const double a = 2.0 + 0.1 * i;

@@ -1,17 +1,14 @@
-// Builders of the two grain models: the five-disk composite grain (Eq. 1, 5, 6) and the
-// round disk (SPEC 2.3), appended to a World with their masses ρ·π·r².
+// Builders of the two grain models: the five-disk composite grain (Eq. 5, 6; its geometry,
+// Eq. 1, in grain_geometry.hpp) and the round disk (SPEC 2.3), appended to a World with their
+// masses ρ·π·r².
 #pragma once
 
 #include <Eigen/Core>
 
+#include "engine/state/grain_geometry.hpp"
 #include "engine/state/world.hpp"
 
 namespace sandpile {
-
-// Centre disk radius that just touches the corners (Eq. 1).
-inline double centre_radius(double side_m, double corner_radius_m) {
-  return side_m / std::sqrt(2.0) - corner_radius_m;
-}
 
 struct CompositeGrainSpec {
   Eigen::Vector2d centre{0, 0};      // m

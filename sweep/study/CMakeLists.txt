@@ -12,7 +12,7 @@ add_library(sandpile_study STATIC
 target_include_directories(sandpile_study PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/../..)
 target_compile_features(sandpile_study PUBLIC cxx_std_20)
 target_link_libraries(sandpile_study
-  PUBLIC sandpile_engine sandpile_store sandpile_analysis tomlplusplus::tomlplusplus fmt::fmt
+  PUBLIC sandpile_engine sandpile_store tomlplusplus::tomlplusplus fmt::fmt
   PRIVATE sandpile_warnings)
 # The model version enters every run id (run_identity.cpp refuses to build without it).
 if("${SANDPILE_MODEL_VERSION}" STREQUAL "")

@@ -5,8 +5,8 @@
 #include <map>
 #include <stdexcept>
 
-#include "analysis/shape.hpp"
 #include "engine/scene/scene_file.hpp"
+#include "engine/state/grain_geometry.hpp"
 #include "sweep/study/canonical_json.hpp"
 #include "sweep/study/run_identity.hpp"
 #include "sweep/study/study_parts.hpp"
@@ -84,7 +84,7 @@ std::vector<RunPlan> expand_runs(const SweepPlan& plan, const DerivedRules& deri
                                        "constant-grain-mass keeps the mass of the five-disk grain",
                                        run.label));
         // Eq. 17 as corrected in SPEC 8.4: ρ(a)·A(a) = ρ0·A(a0) at fixed L.
-        const double density = analysis::density_for_constant_mass(
+        const double density = density_for_constant_mass(
             base_config.material.density, derived.reference_ratio, run.scene.grain.l_over_r);
         set_scene_key(table, "material", "density", toml::value<double>(density));
         run.scene = parse_run(table, run.label, line, source);

@@ -10,8 +10,8 @@
 
 #include "analysis/discrete_power_law.hpp"
 #include "analysis/replicates.hpp"
-#include "analysis/shape.hpp"
 #include "db_cli.hpp"
+#include "engine/state/grain_geometry.hpp"
 #include "sweep/store/query.hpp"
 #include "sweep/store/schema.hpp"
 #include "temp_dir.hpp"

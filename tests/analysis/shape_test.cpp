@@ -1,6 +1,7 @@
 // Pins Eq. 14–17: the printed values of S, the peak, both inverse branches, and the density rule
 // against both printed branches of Eq. 17 (the second in the corrected form of SPEC 8.4).
-#include "analysis/shape.hpp"
+#include "engine/state/grain_builder.hpp"
+#include "engine/state/grain_geometry.hpp"
 
 #include <cmath>
 #include <numbers>
@@ -83,6 +84,15 @@ TEST(Shape, DiskAreaOfTheFiveDiskGrain) {
   // At L/r = 2 the corner disks touch and the centre disk has radius (√2 − 1)·r.
   EXPECT_NEAR(grain_disk_area(2.0, 1.0),
               std::numbers::pi * (4 * 0.25 + std::pow(1 / std::numbers::sqrt2 - 0.5, 2)), 1e-15);
+}
+
+// The builder and the density rule share Eq. 1: the grain it builds weighs ρ·A.
+TEST(Shape, TheBuiltGrainHasTheMassOfItsDiskArea) {
+  for (double a : {2.0, 4.0, 9.657, 50.0}) {
+    World w;
+    add_composite_grain(w, {{0, 0}, 3e-3, 3e-3 / a, 0, {0, 0}, 0}, 2.65);
+    EXPECT_NEAR(w.grains[0].mass_kg, 2.65 * grain_disk_area(a, 3e-3), 1e-18) << "L/r = " << a;
+  }
 }
 
 TEST(Shape, DensityRuleKeepsTheGrainMass) {

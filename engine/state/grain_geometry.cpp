@@ -1,6 +1,6 @@
 // Eq. 14–17 of the paper, evaluated from the disk geometry of Eq. 1 rather than from the printed
 // Eq. 17, whose second branch is garbled (SPEC 8.4); tests check both printed forms against it.
-#include "analysis/shape.hpp"
+#include "engine/state/grain_geometry.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -8,7 +8,7 @@
 
 #include <fmt/format.h>
 
-namespace sandpile::analysis {
+namespace sandpile {
 namespace {
 
 constexpr double inv_sqrt2 = 1.0 / std::numbers::sqrt2;
@@ -57,9 +57,9 @@ std::optional<double> ratio_for_shape(double shape, ShapeBranch branch) {
 
 double grain_disk_area(double ratio, double corner_spacing) {
   require_ratio(ratio);
-  const double corner_radius = corner_spacing / ratio;
-  const double centre_radius = inv_sqrt2 * corner_spacing - corner_radius;  // Eq. 1
-  return std::numbers::pi * (4.0 * corner_radius * corner_radius + centre_radius * centre_radius);
+  const double corner = corner_spacing / ratio;
+  const double centre = centre_radius(corner_spacing, corner);
+  return std::numbers::pi * (4.0 * corner * corner + centre * centre);
 }
 
 double density_for_constant_mass(double reference_density, double reference_ratio, double ratio) {
@@ -67,4 +67,4 @@ double density_for_constant_mass(double reference_density, double reference_rati
   return reference_density * grain_disk_area(reference_ratio, 1.0) / grain_disk_area(ratio, 1.0);
 }
 
-}  // namespace sandpile::analysis
+}  // namespace sandpile
