@@ -13,6 +13,7 @@ add_library(sandpile_analysis_db STATIC
   results_reader.cpp
   shape_command.cpp
   shape_fit.cpp
+  slope_against_shape.cpp
   sleeping_command.cpp
   sleeping_comparison.cpp
   slope_command.cpp

@@ -13,8 +13,7 @@
 #include "analysis/db/db_command.hpp"
 #include "analysis/db/db_subcommands.hpp"
 #include "analysis/db/json_object.hpp"
-#include "analysis/db/shape_fit.hpp"
-#include "analysis/db/slope_ensemble.hpp"
+#include "analysis/db/slope_against_shape.hpp"
 
 namespace sandpile::analysis::db {
 namespace {
@@ -24,16 +23,6 @@ struct ShapeOptions {
   double transient = 0.5;
   std::string estimator = "slope_deg";
 };
-
-struct SetPoint {
-  std::size_t set = 0, runs = 0;
-  ShapePoint point;
-};
-
-// The error of a set's mean: from its seeds when it has several, else from within its one run.
-double set_error(const EnsembleSlope& s) {
-  return s.runs > 1 ? s.seed_sem : s.within_sem;
-}
 
 std::string fit_json(const ShapeLine& line) {
   JsonObject o;
@@ -56,7 +45,7 @@ std::string fit_json(const ShapeLine& line) {
       .str();
 }
 
-std::string point_json(const SetPoint& p) {
+std::string point_json(const ShapeSet& p) {
   return JsonObject()
       .count("set", p.set)
       .count("runs", p.runs)
@@ -65,6 +54,15 @@ std::string point_json(const SetPoint& p) {
       .text("branch", p.point.branch == ShapeBranch::lower ? "lower" : "upper")
       .number("slope_deg", p.point.slope_deg)
       .number("error_deg", p.point.error_deg)
+      .str();
+}
+
+std::string left_out_json(const LeftOutSet& p) {
+  return JsonObject()
+      .count("set", p.set)
+      .text("model", p.round ? "disk" : "composite")
+      .number("l_over_r", p.l_over_r)
+      .text("run", p.run_id)
       .str();
 }
 
@@ -98,50 +96,24 @@ LineSeries fit_series(const std::string& title, const LinearFit& f, double s_low
 void run(const ShapeOptions& o, const AnalyzeIo& io) {
   auto estimator = parse_slope_estimator(o.estimator);
   if (!estimator) cli::fail(io, "shape", estimator.error());
-  const auto e_index = static_cast<std::size_t>(*estimator);
   Selection selection = open_selection(o.db, io, "shape");
   auto ensembles = load_slope_ensembles(selection.reader, selection.runs, o.transient);
   if (!ensembles) cli::fail(io, "shape", ensembles.error());
-  std::vector<SetPoint> composite, round;
-  for (std::size_t k = 0; k < ensembles->sets.size(); ++k) {
-    const EnsembleSlope& s = ensembles->sets[k].stats[e_index];
-    const RunRow& first = ensembles->first_run(ensembles->sets[k]);
-    const double error = set_error(s);
-    if (!(std::isfinite(s.mean) && std::isfinite(error) && error > 0))
-      cli::fail(io, "shape",
-                {fmt::format("set {} (L/r = {}, run {}): no standard error of Φ (one seed and too "
-                             "few drops, or identical values); add seeds or drops",
-                             k, first.l_over_r, first.id)});
-    SetPoint p{k, s.runs, {first.l_over_r, 0, s.mean, error, ShapeBranch::lower}};
-    if (first.model == "disk") {
-      round.push_back(p);
-      continue;
-    }
-    if (first.l_over_r < min_shape_ratio)
-      cli::fail(io, "shape",
-                {fmt::format("run {}: L/r = {} < 2 has no shape value", first.id, first.l_over_r)});
-    p.point.shape = shape_value(first.l_over_r);
-    p.point.branch = shape_branch(first.l_over_r);
-    composite.push_back(p);
-  }
-  std::vector<ShapePoint> points;
-  for (const auto& p : composite) points.push_back(p.point);
-  const ShapeFits fits = fit_slope_against_shape(points);
-  double round_sum = 0, round_weight = 0;  // inverse-variance mean of the round-grain sets
-  for (const auto& p : round)
-    round_sum += p.point.slope_deg / (p.point.error_deg * p.point.error_deg),
-        round_weight += 1 / (p.point.error_deg * p.point.error_deg);
-  const double round_mean = round.empty() ? no_value : round_sum / round_weight;
-  const double round_error = round.empty() ? no_value : 1 / std::sqrt(round_weight);
+  auto figure = slope_against_shape(*ensembles, *estimator);
+  if (!figure) cli::fail(io, "shape", figure.error());
+  const auto& [composite, round, left_out, round_mean, round_error, fits] = *figure;
+  const std::vector<ShapePoint> points = figure->points();
 
-  std::vector<std::string> composite_json, round_json;
+  std::vector<std::string> composite_json, round_json, left_out_json_items;
   for (const auto& p : composite) composite_json.push_back(point_json(p));
   for (const auto& p : round) round_json.push_back(point_json(p));
+  for (const auto& p : left_out) left_out_json_items.push_back(left_out_json(p));
   const std::string result = JsonObject()
                                  .text("estimator", o.estimator)
                                  .number("transient_fraction", o.transient)
                                  .raw("points", json_array(composite_json))
                                  .raw("round", json_array(round_json))
+                                 .raw("left_out", json_array(left_out_json_items))
                                  .number("round_mean_deg", round_mean)
                                  .number("round_error_deg", round_error)
                                  .number("paper_a_deg", paper_shape_slope_deg)
@@ -174,6 +146,12 @@ void run(const ShapeOptions& o, const AnalyzeIo& io) {
     print_line(io.out, "combined", fits.combined);
     if (!round.empty())
       fmt::print(io.out, "  round grains: Φ = {:.3f} ± {:.3f} deg\n", round_mean, round_error);
+    for (const auto& p : left_out)
+      fmt::print(io.out,
+                 "  left out: set {} ({}, run {}): no standard error of Φ (one seed and "
+                 "too few drops, or identical values); add seeds or drops\n",
+                 p.set, p.round ? std::string("round grains") : fmt::format("L/r = {}", p.l_over_r),
+                 p.run_id);
   }
   store_and_report(o.db, io, identity, result);
   if (o.db.no_plot) return;
@@ -181,8 +159,9 @@ void run(const ShapeOptions& o, const AnalyzeIo& io) {
   spec.title = fmt::format("Slope against shape (Fig. 11), {}", o.estimator);
   spec.x_label = "shape value S";
   spec.y_label = "slope Φ [deg]";
-  spec.caption = describe_source(o.db.database, identity.run_ids) +
-                 "; error bars: s.e. over seeds; bands: 95 % of the fitted line";
+  spec.caption =
+      describe_source(o.db.database, identity.run_ids) +
+      "; error bars: s.e. over seeds or within runs, the larger; bands: 95 % of the fitted line";
   double s_low = 0, s_high = shape_peak_value();
   if (!points.empty()) {
     auto [lo, hi] = std::minmax_element(points.begin(), points.end(),

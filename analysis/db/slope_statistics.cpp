@@ -102,4 +102,9 @@ EnsembleSlope combine_seeds(std::span<const SeriesSlope> runs) {
   return e;
 }
 
+double ensemble_error(const EnsembleSlope& s) {
+  if (s.runs < 2 || !std::isfinite(s.seed_sem)) return s.within_sem;
+  return std::isfinite(s.within_sem) ? std::max(s.seed_sem, s.within_sem) : s.seed_sem;
+}
+
 }  // namespace sandpile::analysis::db

@@ -57,4 +57,10 @@ struct EnsembleSlope {
 
 EnsembleSlope combine_seeds(std::span<const SeriesSlope> runs);
 
+// The error of a set's mean: the larger of the seed standard error and the within-run one. With
+// two or three seeds the seed estimate alone has one or two degrees of freedom and can come out
+// accidentally tiny, and a tiny error would carry a weighted fit on its own. One seed: the
+// within-run error. NaN when neither is known.
+double ensemble_error(const EnsembleSlope& s);
+
 }  // namespace sandpile::analysis::db

@@ -7,8 +7,7 @@
 
 #include <fmt/format.h>
 
-#include "analysis/db/shape_fit.hpp"
-#include "analysis/db/slope_ensemble.hpp"
+#include "analysis/db/slope_against_shape.hpp"
 #include "analysis/reproduce/figure_sections.hpp"
 #include "engine/state/grain_geometry.hpp"
 
@@ -114,37 +113,28 @@ FigureSection reproduce_fig11(const ReproduceContext& ctx,
   auto e = db::load_slope_ensembles(*reader, selected.runs, transient_fraction);
   if (!e) return missing_section(FigureId::fig11, heading, e.error().message);
 
+  auto figure = db::slope_against_shape(*e, db::SlopeEstimator::eq13);
+  if (!figure) return missing_section(FigureId::fig11, heading, figure.error().message);
+
   FigureSection section{FigureId::fig11, heading, "", {}};
-  std::vector<db::ShapePoint> points;
-  double round_sum = 0, round_weight = 0;
+  const std::vector<db::ShapePoint> points = figure->points();
+  const double round_mean = figure->round_mean_deg, round_error = figure->round_error_deg;
+  const db::ShapeFits& fits = figure->fits;
   std::string table = "| L/r | S | branch | seeds | Φ [deg] |\n|---|---|---|---|---|\n";
-  std::string skipped;
-  for (const auto& set : e->sets) {
-    const auto& first = e->first_run(set);
-    const auto& s = set.stats[0];
-    const double error = ensemble_error(s);
-    if (!(std::isfinite(s.mean) && std::isfinite(error) && error > 0)) {
-      skipped +=
-          first.model == "disk"
-              ? std::string(" round grains (no error of Φ: too few drops or seeds);")
-              : fmt::format(" L/r = {:g} (no error of Φ: too few drops or seeds);", first.l_over_r);
-      continue;
-    }
-    if (first.model == "disk") {
-      round_sum += s.mean / (error * error), round_weight += 1 / (error * error);
-      table += fmt::format("| round | – | – | {} | {} |\n", s.runs, value_pm(s.mean, error, 2));
-      continue;
-    }
-    const db::ShapePoint p{first.l_over_r, shape_value(first.l_over_r), s.mean, error,
-                           shape_branch(first.l_over_r)};
-    points.push_back(p);
+  for (const auto& set : figure->composite) {
+    const db::ShapePoint& p = set.point;
     table += fmt::format("| {:g} | {:.4f} | {} | {} | {} |\n", p.l_over_r, p.shape,
-                         p.branch == ShapeBranch::lower ? "lower" : "upper", s.runs,
+                         p.branch == ShapeBranch::lower ? "lower" : "upper", set.runs,
                          value_pm(p.slope_deg, p.error_deg, 2));
   }
-  const double round_mean = round_weight > 0 ? round_sum / round_weight : std::nan("");
-  const double round_error = round_weight > 0 ? 1 / std::sqrt(round_weight) : std::nan("");
-  const db::ShapeFits fits = db::fit_slope_against_shape(points);
+  for (const auto& set : figure->round)
+    table += fmt::format("| round | – | – | {} | {} |\n", set.runs,
+                         value_pm(set.point.slope_deg, set.point.error_deg, 2));
+  std::string skipped;
+  for (const auto& set : figure->left_out)
+    skipped += set.round ? std::string(" round grains (no error of Φ: too few drops or seeds);")
+                         : fmt::format(" L/r = {:g} (no error of Φ: too few drops or seeds);",
+                                       set.l_over_r);
 
   // Where is Φ largest, and is the set at S_m below any other by more than 2σ?
   const auto peak = std::find_if(points.begin(), points.end(), [](const db::ShapePoint& p) {
@@ -224,7 +214,8 @@ FigureSection reproduce_fig11(const ReproduceContext& ctx,
   spec.y_label = "slope Φ [deg]";
   std::vector<std::string> ids;
   for (const auto& r : selected.runs) ids.push_back(r.id);
-  spec.caption = db::describe_source(ctx.database, ids) + "; error bars: s.e. over seeds";
+  spec.caption = db::describe_source(ctx.database, ids) +
+                 "; error bars: s.e. over seeds or within runs, the larger";
   for (ShapeBranch branch : {ShapeBranch::lower, ShapeBranch::upper}) {
     PointSeries series{
         branch == ShapeBranch::lower ? "lower branch, L/r < 9.657" : "upper branch, L/r >= 9.657",

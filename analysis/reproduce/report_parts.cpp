@@ -1,7 +1,6 @@
 // The helpers every figure's reproduction shares.
 #include "analysis/reproduce/report_parts.hpp"
 
-#include <algorithm>
 #include <cmath>
 
 #include <fmt/format.h>
@@ -45,11 +44,6 @@ StudyRuns done_runs_of(analysis::db::ResultsReader& reader, const std::vector<st
 
 FigureSection missing_section(FigureId id, const std::string& heading, const std::string& why) {
   return {id, heading, fmt::format("Not reproduced: {}.\n", why), {}};
-}
-
-double ensemble_error(const analysis::db::EnsembleSlope& s) {
-  if (s.runs < 2 || !std::isfinite(s.seed_sem)) return s.within_sem;
-  return std::isfinite(s.within_sem) ? std::max(s.seed_sem, s.within_sem) : s.seed_sem;
 }
 
 std::string value_pm(double value, double error, int digits, std::string_view unit) {

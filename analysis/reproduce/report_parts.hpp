@@ -64,11 +64,6 @@ StudyRuns done_runs_of(analysis::db::ResultsReader& reader, const std::vector<st
 // A figure section that could not be computed: its heading and the reason, no rows.
 FigureSection missing_section(FigureId id, const std::string& heading, const std::string& why);
 
-// The error of a set's mean: the larger of the seed standard error and the within-run one. With
-// two or three seeds the seed estimate alone has one or two degrees of freedom and can come out
-// accidentally tiny, and a tiny error would carry a weighted fit on its own.
-double ensemble_error(const analysis::db::EnsembleSlope& s);
-
 // Numbers as the report prints them: fixed digits so that the text is the same every time.
 // "21.3 ± 0.4°" (unit "°"), "21.3° (no error)", "n/a" for NaN.
 std::string value_pm(double value, double error, int digits, std::string_view unit = "");
