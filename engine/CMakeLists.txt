@@ -18,6 +18,7 @@ add_library(sandpile_engine STATIC
   scene/table_reader.cpp
   scene/scene_file.cpp
   protocol/drop_placement.cpp
+  protocol/grow_pile.cpp
   measure/surface_profile.cpp
   measure/heap_measures.cpp
   measure/drop_measurement.cpp

@@ -16,4 +16,10 @@ void add_slope_lines(PileSnapshot& snapshot, const SurfaceProfile& profile,
   add(slope.right, 1);
 }
 
+PileSnapshot snapshot_with_slopes(const Runner& runner, const DropMeasurement& measure) {
+  PileSnapshot s = runner.snapshot();
+  add_slope_lines(s, measure.last_profile(), measure.last_slope());
+  return s;
+}
+
 }  // namespace sandpile

@@ -6,6 +6,8 @@
 #include <memory>
 #include <vector>
 
+#include "engine/measure/drop_measurement.hpp"
+#include "engine/protocol/grow_pile.hpp"
 #include "engine/protocol/runner.hpp"
 #include "sweep/cli/bench_scenes.hpp"
 #include "sweep/cli/bench_sleeping.hpp"
@@ -63,14 +65,14 @@ void run_box(const BenchOptions& o, std::int64_t n, std::vector<BenchRow>& rows)
 void run_heap(const BenchOptions& o, std::vector<BenchRow>& rows) {
   auto runner =
       make_runner(heap_scene(o.heap_grains, 7, o.integrator == "verlet" ? "gear6" : o.integrator));
+  DropMeasurement measure(runner->config());
   double disk_steps = 0, seconds = 0;
   std::int64_t steps = 0;
-  for (std::int64_t k = 0; k < o.heap_grains; ++k) {
-    const auto ev = runner->drop_one();
-    disk_steps += ev.disk_steps;
-    seconds += ev.wall_s;
-    steps += ev.steps;
-  }
+  grow_pile(*runner, measure, {o.heap_grains, {}}, [&](const GrownDrop& grown) {
+    disk_steps += grown.event.disk_steps;
+    seconds += grown.event.wall_s;  // the engine's time alone, without the measurement
+    steps += grown.event.steps;
+  });
   const auto disks = runner->world().disks.size();
   rows.push_back({"heap", disks, "drops", steps, seconds, disk_steps / seconds, 0,
                   static_cast<double>(runner->memory_bytes()) / disks});

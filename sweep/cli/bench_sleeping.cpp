@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "engine/measure/drop_measurement.hpp"
+#include "engine/protocol/grow_pile.hpp"
 #include "engine/protocol/runner.hpp"
 #include "engine/scene/scene_file.hpp"
 #include "sweep/cli/bench_scenes.hpp"
@@ -52,24 +53,23 @@ struct DropsCost {
   }
 };
 
-// Progress on stderr every `progress_every` drops (0: none), naming the drops `what`.
+// Progress on stderr every `progress_every` drops (0: none), naming the drops `what`. The
+// records are kept for the compared drops (keep_records), not for the heap's growth.
 DropsCost run_drops(Runner& runner, std::int64_t drops, std::int64_t progress_every,
-                    std::string_view what, bool measure) {
+                    std::string_view what, bool keep_records) {
   DropsCost c;
-  std::optional<DropMeasurement> m;
-  if (measure) m.emplace(runner.config());
-  for (std::int64_t k = 0; k < drops; ++k) {
-    if (m) m->begin_event(runner.world());
-    const DropEvent ev = runner.drop_one();
-    if (m) c.records.push_back(m->end_event(runner.world(), ev));
+  DropMeasurement measure(runner.config());
+  grow_pile(runner, measure, {drops, {}}, [&](const GrownDrop& grown) {
+    const DropEvent& ev = grown.event;
+    if (keep_records) c.records.push_back(grown.record);
     c.drops += 1;
     c.wall_s += ev.wall_s;
     c.simulated_s += static_cast<double>(ev.steps) * runner.dt();
     c.disk_steps += ev.disk_steps;
     c.steps += ev.steps;
-    if (progress_every > 0 && (k + 1) % progress_every == 0)
-      fmt::print(stderr, "bench --sleeping: {} {} in {:.0f} s\n", k + 1, what, c.wall_s);
-  }
+    if (progress_every > 0 && c.drops % progress_every == 0)
+      fmt::print(stderr, "bench --sleeping: {} {} in {:.0f} s\n", c.drops, what, c.wall_s);
+  });
   return c;
 }
 

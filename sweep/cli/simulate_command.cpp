@@ -9,6 +9,7 @@
 #include "engine/measure/drop_csv.hpp"
 #include "engine/measure/drop_measurement.hpp"
 #include "engine/measure/slope_lines.hpp"
+#include "engine/protocol/grow_pile.hpp"
 #include "engine/render/pile_picture.hpp"
 #include "engine/render/vtk_writer.hpp"
 #include "engine/scene/scene_file.hpp"
@@ -40,8 +41,7 @@ class SnapshotWriter {
 
   void write(const Runner& runner, const DropMeasurement* measure, bool final_state) {
     if (o_.snapshot.empty() && o_.vtk.empty()) return;
-    auto snap = runner.snapshot();
-    if (measure) add_slope_lines(snap, measure->last_profile(), measure->last_slope());
+    const auto snap = measure ? snapshot_with_slopes(runner, *measure) : runner.snapshot();
     const bool series =
         o_.snapshot_every > 0 && snap.drop % o_.snapshot_every == 0 && snap.drop > 0;
     if (!o_.snapshot.empty() && (final_state || series) && !snap.x_m.empty()) {
@@ -120,20 +120,20 @@ void run_drops(Runner& runner, const SimulateOptions& o) {
   DropMeasurement measure(runner.config());
   SnapshotWriter snapshots(o);
   const auto n = runner.config().drop.grains;
-  for (std::int64_t k = 0; k < n; ++k) {
-    measure.begin_event(runner.world());
-    const auto event = runner.drop_one();
-    const auto record = measure.end_event(runner.world(), event);
-    write_drop_csv_row(out.f, record);
+  std::int64_t k = 0;
+  grow_pile(runner, measure, {n, {}}, [&](const GrownDrop& grown) {
+    ++k;
+    write_drop_csv_row(out.f, grown.record);
     std::fflush(out.f);
-    if (k + 1 < n) snapshots.write(runner, &measure, false);
-    if (!o.quiet && (k + 1) % 10 == 0)
-      fmt::print(stderr,
-                 "drop {}/{}: slope {:.2f}°, {} steps, {:.0f} of {} disks awake on average\n",
-                 k + 1, n, record.slope_deg, record.steps,
-                 event.steps > 0 ? event.disk_steps / static_cast<double>(event.steps) : 0.0,
-                 runner.world().disks.size());
-  }
+    if (k < n) snapshots.write(runner, &measure, false);
+    if (!o.quiet && k % 10 == 0)
+      fmt::print(
+          stderr, "drop {}/{}: slope {:.2f}°, {} steps, {:.0f} of {} disks awake on average\n", k,
+          n, grown.record.slope_deg, grown.record.steps,
+          grown.event.steps > 0 ? grown.event.disk_steps / static_cast<double>(grown.event.steps)
+                                : 0.0,
+          runner.world().disks.size());
+  });
   snapshots.write(runner, &measure, true);
 }
 

@@ -7,9 +7,10 @@
 
 #include <algorithm>
 #include <chrono>
-#include <cmath>
 
 #include "engine/measure/drop_measurement.hpp"
+#include "engine/measure/slope_lines.hpp"
+#include "engine/protocol/grow_pile.hpp"
 #include "engine/protocol/instability.hpp"
 #include "engine/protocol/runner.hpp"
 #include "engine/scene/scene_error.hpp"
@@ -26,21 +27,6 @@ using SteadyClock = std::chrono::steady_clock;
 
 double seconds_since(SteadyClock::time_point t0) {
   return std::chrono::duration<double>(SteadyClock::now() - t0).count();
-}
-
-// The snapshot with the measured flank fits drawn as slope lines, as in the paper's Fig. 2.
-PileSnapshot snapshot_with_slopes(const Runner& runner, const DropMeasurement& measure) {
-  PileSnapshot s = runner.snapshot();
-  const double axis = runner.drop_axis_x();
-  const double base = measure.last_profile().base_y_m;
-  for (const auto& [half, sign] :
-       {std::pair{&measure.last_slope().left, -1.0}, std::pair{&measure.last_slope().right, 1.0}}) {
-    if (half->extent_m <= 0) continue;
-    const double drop_over_extent = std::tan(half->fit_deg * M_PI / 180) * half->extent_m;
-    s.slope_lines.push_back({axis, axis + sign * half->extent_m, base + half->fit_intercept_m,
-                             base + half->fit_intercept_m - drop_over_extent});
-  }
-  return s;
 }
 
 class DropLoop {
@@ -64,12 +50,10 @@ class DropLoop {
       }
       const std::int64_t total = plan_.scene.drop.grains;
       std::int64_t saved = static_cast<std::int64_t>(drops_.size());
-      while (static_cast<std::int64_t>(drops_.size()) < total && !stop_requested()) {
-        const auto t0 = SteadyClock::now();
-        measure_->begin_event(runner_->world());
-        const DropEvent event = runner_->drop_one();
-        drops_.push_back(measure_->end_event(runner_->world(), event));
-        engine_s_ += seconds_since(t0);
+      const GrowLimits limits{std::max<std::int64_t>(0, total - saved), stop_requested};
+      grow_pile(*runner_, *measure_, limits, [&](const GrownDrop& grown) {
+        drops_.push_back(grown.record);
+        engine_s_ += grown.engine_s;
         sink_.drops_done(1, 0);
         const auto k = static_cast<std::int64_t>(drops_.size());
         if (wants_snapshot(k)) sink_.save_snapshot(snapshot_with_slopes(*runner_, *measure_));
@@ -77,7 +61,7 @@ class DropLoop {
           save(wall_before + seconds_since(started));
           saved = k;
         }
-      }
+      });
       if (static_cast<std::int64_t>(drops_.size()) < total) {
         if (static_cast<std::int64_t>(drops_.size()) > saved) {
           save(wall_before + seconds_since(started));

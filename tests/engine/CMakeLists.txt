@@ -12,6 +12,8 @@ sandpile_add_test(test_engine
     test_measure.cpp
     test_sleeping.cpp
     test_probe_measures.cpp
+    test_grow_pile.cpp
+    test_slope_lines.cpp
   LIBS sandpile_engine
   LABELS engine)
 
