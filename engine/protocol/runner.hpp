@@ -37,7 +37,6 @@ class Runner {
   virtual double dt() const = 0;
   virtual std::int64_t steps() const = 0;
   virtual std::int64_t drops_done() const = 0;
-  virtual double drop_axis_x() const = 0;
 
   // Integrates n steps (explicit-body protocol). Throws InstabilityError.
   virtual void advance(std::int64_t n) = 0;

@@ -56,7 +56,7 @@ double step_of(const std::vector<double>& ticks) {
 }  // namespace
 
 void draw_drop_axis(cairo_t* cr, const PictureLayout& layout) {
-  const double x = layout.to_pixel(layout.x_origin_m, 0).x;
+  const double x = layout.to_pixel(0, 0).x;  // the drop axis is x = 0
   const double dash = 0.3 * layout.font_px;
   cairo_save(cr);
   cairo_set_dash(cr, &dash, 1, 0);
@@ -79,11 +79,10 @@ void draw_axes(cairo_t* cr, const PictureLayout& layout) {
   cairo_set_font_size(cr, f);
 
   const double tick_px = 0.4 * f;
-  const auto x_ticks = nice_ticks((layout.view.x_min_m - layout.x_origin_m) * mm_per_m,
-                                  (layout.view.x_max_m - layout.x_origin_m) * mm_per_m,
+  const auto x_ticks = nice_ticks(layout.view.x_min_m * mm_per_m, layout.view.x_max_m * mm_per_m,
                                   std::max(2, static_cast<int>(layout.plot_width_px / (7 * f))));
   for (const double x_mm : x_ticks) {
-    const double x = layout.to_pixel(layout.x_origin_m + x_mm / mm_per_m, 0).x;
+    const double x = layout.to_pixel(x_mm / mm_per_m, 0).x;
     cairo_move_to(cr, x, layout.plot_bottom_px());
     cairo_line_to(cr, x, layout.plot_bottom_px() + tick_px);
     cairo_stroke(cr);

@@ -55,7 +55,6 @@ PictureLayout layout_picture(const PileSnapshot& snapshot, int width_px, bool wi
   PictureLayout layout;
   layout.width_px = width_px;
   layout.colour_bar = with_colour_bar;
-  layout.x_origin_m = snapshot.drop_axis_x_m;
   layout.font_px = std::clamp(width_px / 70.0, 9.0, 32.0);
   const double f = layout.font_px;
 

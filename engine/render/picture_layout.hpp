@@ -24,9 +24,8 @@ struct PictureLayout {
   int width_px = 0, height_px = 0;
   double font_px = 0;  // text size; margins and strokes scale with it
   double plot_left_px = 0, plot_top_px = 0, plot_width_px = 0, plot_height_px = 0;
-  SceneBox view;          // the world window shown in the plot area, one scale on both axes
-  double px_per_m = 0;    // that one scale
-  double x_origin_m = 0;  // x tick labels count from here (the drop axis)
+  SceneBox view;        // the world window shown in the plot area, one scale on both axes
+  double px_per_m = 0;  // that one scale
   bool colour_bar = false;
 
   Pixel to_pixel(double x_m, double y_m) const {

@@ -55,7 +55,6 @@ class Simulation final : public Runner {
   double dt() const override { return integrator_.dt(); }
   std::int64_t steps() const override { return steps_; }
   std::int64_t drops_done() const override { return drops_; }
-  double drop_axis_x() const override { return 0.0; }
 
   void advance(std::int64_t n) override {
     const double budget = energy_budget();
@@ -153,9 +152,7 @@ class Simulation final : public Runner {
     return e;
   }
 
-  PileSnapshot snapshot() const override {
-    return snapshot_of(world_, spins(), drops_, drop_axis_x());
-  }
+  PileSnapshot snapshot() const override { return snapshot_of(world_, spins(), drops_); }
 
   std::size_t memory_bytes() const override {
     const auto& d = world_.disks;

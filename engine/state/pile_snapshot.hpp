@@ -1,5 +1,6 @@
 // A self-contained picture of the pile at one moment: what renderers, VTK writers and the
-// result store's `snapshots` table need, decoupled from the engine's hot arrays.
+// result store's `snapshots` table need, decoupled from the engine's hot arrays. Grains are
+// dropped on the axis x = 0 (drop_placement.hpp), so positions are measured from it.
 #pragma once
 
 #include <cstdint>
@@ -18,7 +19,6 @@ struct SlopeLine {
 struct PileSnapshot {
   std::int64_t drop = 0;  // drop events completed when the snapshot was taken
   double time_s = 0;      // simulated time
-  double drop_axis_x_m = 0;
   // Moving disks.
   std::vector<double> x_m, y_m, radius_m, vx_m_s, vy_m_s;
   std::vector<std::int32_t> grain;  // grain index of each disk

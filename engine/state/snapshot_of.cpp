@@ -2,13 +2,11 @@
 
 namespace sandpile {
 
-PileSnapshot snapshot_of(const World& world, const Spins* spins, std::int64_t drops,
-                         double drop_axis_x_m) {
+PileSnapshot snapshot_of(const World& world, const Spins* spins, std::int64_t drops) {
   PileSnapshot s;
   const auto& d = world.disks;
   s.drop = drops;
   s.time_s = world.time_s;
-  s.drop_axis_x_m = drop_axis_x_m;
   const auto n = static_cast<std::size_t>(d.size());
   s.x_m.reserve(n);
   s.y_m.reserve(n);

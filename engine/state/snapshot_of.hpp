@@ -8,7 +8,6 @@
 
 namespace sandpile {
 
-PileSnapshot snapshot_of(const World& world, const Spins* spins, std::int64_t drops,
-                         double drop_axis_x_m);
+PileSnapshot snapshot_of(const World& world, const Spins* spins, std::int64_t drops);
 
 }  // namespace sandpile

@@ -182,7 +182,7 @@ class Probe {
   // The state at `instant`, which lies in [t, t + dt) of the current time t: taken as it is
   // when t is the instant, else interpolated across the next step (which the run then keeps).
   PileSnapshot sample_at(double instant, double dt) {
-    PileSnapshot snap = snapshot_of(runner_->world(), runner_->spins(), 0, 0);
+    PileSnapshot snap = snapshot_of(runner_->world(), runner_->spins(), 0);
     const double t0 = runner_->world().time_s;
     if (std::abs(instant - t0) > 1e-9 * dt) {
       const DiskStates before = states_of(*runner_);

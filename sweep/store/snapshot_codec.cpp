@@ -122,7 +122,6 @@ std::vector<std::byte> encode_snapshot(const PileSnapshot& s) {
   out.u32(snapshot_format_version);
   out.i64(s.drop);
   out.f64(s.time_s);
-  out.f64(s.drop_axis_x_m);
   out.u64(n);
   for (const auto* values : {&s.x_m, &s.y_m, &s.radius_m, &s.vx_m_s, &s.vy_m_s}) {
     out.array(*values);
@@ -153,14 +152,21 @@ PileSnapshot decode_snapshot(std::span<const std::byte> blob) {
     if (in.remaining() == 0 || in.u8() != byte) fail("does not start with \"SPSN\"");
   }
   const std::uint32_t version = in.u32();
-  if (version != snapshot_format_version) {
-    fail(fmt::format("format version {} is not the version {} this build reads", version,
-                     snapshot_format_version));
+  if (version != 1 && version != snapshot_format_version) {
+    fail(fmt::format("format version {} is not one of the versions 1 to {} this build reads",
+                     version, snapshot_format_version));
   }
   PileSnapshot s;
   s.drop = in.i64();
   s.time_s = in.f64();
-  s.drop_axis_x_m = in.f64();
+  if (version == 1) {
+    const double drop_axis_x_m = in.f64();
+    if (drop_axis_x_m != 0.0)
+      fail(
+          fmt::format("version 1 with the drop axis at x = {} m; this build draws piles "
+                      "dropped on x = 0",
+                      drop_axis_x_m));
+  }
   // Per disk: five doubles and one grain index.
   const std::size_t n = in.count(5 * 8 + 4, "disk");
   for (auto* values : {&s.x_m, &s.y_m, &s.radius_m, &s.vx_m_s, &s.vy_m_s}) in.array(*values, n);

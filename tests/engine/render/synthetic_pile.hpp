@@ -22,7 +22,6 @@ inline PileSnapshot synthetic_pile() {
   PileSnapshot s;
   s.drop = 16;
   s.time_s = 3.25;
-  s.drop_axis_x_m = 0;
   // Row k holds heap_rows − k touching disks, each resting in the dip of the row below.
   std::int32_t grain = 0;
   for (int k = 0; k < heap_rows; ++k) {

@@ -83,7 +83,6 @@ PileSnapshot sample_snapshot(std::int64_t drop, int disks) {
   PileSnapshot s;
   s.drop = drop;
   s.time_s = 0.1 * static_cast<double>(drop) + 1e-17;
-  s.drop_axis_x_m = -0.0;
   for (int i = 0; i < disks; ++i) {
     s.x_m.push_back(0.001 * i - 0.02);
     s.y_m.push_back(std::ldexp(1.0, -i) / 3.0);

@@ -1,4 +1,5 @@
-// The snapshot BLOB: exact round trips, the documented byte layout, and refusal of bad BLOBs.
+// The snapshot BLOB: exact round trips, the documented byte layout, BLOBs of the older format,
+// and refusal of bad BLOBs.
 #include <gtest/gtest.h>
 
 #include <bit>
@@ -26,7 +27,6 @@ std::uint64_t bits(double value) {
 void expect_identical(const PileSnapshot& a, const PileSnapshot& b) {
   EXPECT_EQ(a.drop, b.drop);
   EXPECT_EQ(bits(a.time_s), bits(b.time_s));
-  EXPECT_EQ(bits(a.drop_axis_x_m), bits(b.drop_axis_x_m));
   EXPECT_EQ(bits(a.x_m), bits(b.x_m));
   EXPECT_EQ(bits(a.y_m), bits(b.y_m));
   EXPECT_EQ(bits(a.radius_m), bits(b.radius_m));
@@ -73,12 +73,11 @@ TEST(SnapshotCodec, RoundTripOfOptionalParts) {
   expect_identical(decode_snapshot(encode_snapshot(PileSnapshot{})), PileSnapshot{});
 }
 
-// The layout SCHEMA.md documents, written out by hand for a one-disk snapshot.
-TEST(SnapshotCodec, LayoutIsTheDocumentedLittleEndianFormat) {
+// The one-disk snapshot the layout tests write out by hand.
+PileSnapshot one_disk_snapshot() {
   PileSnapshot s;
   s.drop = 0x0102030405060708;
   s.time_s = 1.0;
-  s.drop_axis_x_m = -2.0;
   s.x_m = {0.5};
   s.y_m = {0.25};
   s.radius_m = {0.125};
@@ -87,30 +86,51 @@ TEST(SnapshotCodec, LayoutIsTheDocumentedLittleEndianFormat) {
   s.grain = {-2};
   s.platform_left_m = 3.0;
   s.slope_lines = {{1.0, 2.0, 3.0, 4.0}};
-  std::vector<std::uint8_t> expected;
+  return s;
+}
+
+// The layout SCHEMA.md documents for that snapshot, byte by byte. Version 1 (stores written
+// before version 2) has a drop axis after time_s.
+std::vector<std::byte> documented_layout(std::uint32_t version, double drop_axis_x_m = 0) {
+  std::vector<std::byte> out;
   const auto put = [&](std::uint64_t value, int size) {
-    for (int i = 0; i < size; ++i) expected.push_back(static_cast<std::uint8_t>(value >> (8 * i)));
+    for (int i = 0; i < size; ++i) out.push_back(static_cast<std::byte>(value >> (8 * i)));
   };
   const auto f64 = [&](double v) { put(std::bit_cast<std::uint64_t>(v), 8); };
-  for (const char c : {'S', 'P', 'S', 'N'}) expected.push_back(static_cast<std::uint8_t>(c));
-  put(1, 4);                   // format version
+  for (const char c : {'S', 'P', 'S', 'N'}) out.push_back(static_cast<std::byte>(c));
+  put(version, 4);
   put(0x0102030405060708, 8);  // drop
-  f64(1.0);
-  f64(-2.0);
+  f64(1.0);                    // time_s
+  if (version == 1) f64(drop_axis_x_m);
   put(1, 8);  // disks
   for (const double v : {0.5, 0.25, 0.125, 4.0, 8.0}) f64(v);
   put(static_cast<std::uint32_t>(-2), 4);  // grain
   put(0, 8);                               // omega count
   put(0, 8);                               // platform disks
-  expected.push_back(0x01);                // flags: left present
+  out.push_back(std::byte{0x01});          // flags: left present
   f64(3.0);
   put(1, 8);  // slope lines
   for (const double v : {1.0, 2.0, 3.0, 4.0}) f64(v);
+  return out;
+}
 
-  const std::vector<std::byte> blob = encode_snapshot(s);
+TEST(SnapshotCodec, LayoutIsTheDocumentedLittleEndianFormat) {
+  const std::vector<std::byte> blob = encode_snapshot(one_disk_snapshot());
+  const std::vector<std::byte> expected = documented_layout(snapshot_format_version);
   ASSERT_EQ(blob.size(), expected.size());
   EXPECT_EQ(std::memcmp(blob.data(), expected.data(), blob.size()), 0);
+  EXPECT_EQ(static_cast<std::uint8_t>(blob[4]), 2);     // format version
   EXPECT_EQ(static_cast<std::uint8_t>(blob[8]), 0x08);  // least significant byte first
+}
+
+TEST(SnapshotCodec, VersionOneBlobsOfOlderStoresStillDecode) {
+  expect_identical(decode_snapshot(documented_layout(1)), one_disk_snapshot());
+  expect_identical(decode_snapshot(documented_layout(1, -0.0)), one_disk_snapshot());
+}
+
+TEST(SnapshotCodec, VersionOneWithTheDropAxisElsewhereIsRefused) {
+  // Every version-1 BLOB sandpile wrote has the axis at 0; another one was not drawn from x = 0.
+  EXPECT_THROW(decode_snapshot(documented_layout(1, 0.002)), StoreError);
 }
 
 TEST(SnapshotCodec, EveryTruncationIsRefused) {
@@ -129,15 +149,15 @@ TEST(SnapshotCodec, TrailingBytesWrongMagicAndUnknownVersionAreRefused) {
   magic[0] = std::byte{'X'};
   EXPECT_THROW(decode_snapshot(magic), StoreError);
   auto version = blob;
-  version[4] = std::byte{2};
+  version[4] = std::byte{3};
   EXPECT_THROW(decode_snapshot(version), StoreError);
 }
 
 TEST(SnapshotCodec, HugeCountIsRefusedBeforeAllocating) {
   std::vector<std::byte> blob = encode_snapshot(PileSnapshot{});
-  // The disk count sits at offset 32; claim 2^62 disks in a BLOB of a few dozen bytes.
-  for (int i = 0; i < 8; ++i) blob[32 + i] = std::byte{0};
-  blob[39] = std::byte{0x40};
+  // The disk count sits at offset 24; claim 2^62 disks in a BLOB of a few dozen bytes.
+  for (int i = 0; i < 8; ++i) blob[24 + i] = std::byte{0};
+  blob[31] = std::byte{0x40};
   EXPECT_THROW(decode_snapshot(blob), StoreError);
 }
 
