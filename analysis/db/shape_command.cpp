@@ -168,15 +168,7 @@ void run(const ShapeOptions& o, const AnalyzeIo& io) {
                                         [](auto& a, auto& b) { return a.shape < b.shape; });
     s_low = lo->shape, s_high = hi->shape;
   }
-  for (ShapeBranch branch : {ShapeBranch::lower, ShapeBranch::upper}) {
-    PointSeries series;
-    series.title = branch == ShapeBranch::lower ? "L/r <= 9.657" : "L/r > 9.657";
-    for (const auto& p : points)
-      if (p.branch == branch)
-        series.x.push_back(p.shape), series.y.push_back(p.slope_deg),
-            series.y_error.push_back(p.error_deg);
-    spec.points.push_back(std::move(series));
-  }
+  spec.points = branch_series(*figure);
   if (fits.lower.fit)
     spec.lines.push_back(fit_series("fit, lower branch", *fits.lower.fit, s_low, s_high));
   if (fits.upper.fit)

@@ -49,4 +49,19 @@ Result<SlopeAgainstShape> slope_against_shape(const SlopeEnsembles& ensembles,
   return out;
 }
 
+std::vector<PointSeries> branch_series(const SlopeAgainstShape& figure) {
+  std::vector<PointSeries> out;
+  for (ShapeBranch branch : {ShapeBranch::lower, ShapeBranch::upper}) {
+    PointSeries series;
+    series.title =
+        branch == ShapeBranch::lower ? "lower branch, L/r <= 9.657" : "upper branch, L/r > 9.657";
+    for (const auto& set : figure.composite)
+      if (set.point.branch == branch)
+        series.x.push_back(set.point.shape), series.y.push_back(set.point.slope_deg),
+            series.y_error.push_back(set.point.error_deg);
+    out.push_back(std::move(series));
+  }
+  return out;
+}
+
 }  // namespace sandpile::analysis::db

@@ -9,6 +9,7 @@
 
 #include "analysis/db/shape_fit.hpp"
 #include "analysis/db/slope_ensemble.hpp"
+#include "analysis/plot.hpp"
 #include "analysis/result.hpp"
 
 namespace sandpile::analysis::db {
@@ -41,5 +42,9 @@ struct SlopeAgainstShape {
 // which has no shape value.
 Result<SlopeAgainstShape> slope_against_shape(const SlopeEnsembles& ensembles,
                                               SlopeEstimator estimator);
+
+// The composite points as the figure draws them: one series per branch, lower (L/r <= 9.657)
+// first, with their error bars.
+std::vector<PointSeries> branch_series(const SlopeAgainstShape& figure);
 
 }  // namespace sandpile::analysis::db

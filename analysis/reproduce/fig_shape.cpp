@@ -216,18 +216,7 @@ FigureSection reproduce_fig11(const ReproduceContext& ctx,
   for (const auto& r : selected.runs) ids.push_back(r.id);
   spec.caption = db::describe_source(ctx.database, ids) +
                  "; error bars: s.e. over seeds or within runs, the larger";
-  for (ShapeBranch branch : {ShapeBranch::lower, ShapeBranch::upper}) {
-    PointSeries series{
-        branch == ShapeBranch::lower ? "lower branch, L/r < 9.657" : "upper branch, L/r >= 9.657",
-        {},
-        {},
-        {}};
-    for (const auto& p : points)
-      if (p.branch == branch)
-        series.x.push_back(p.shape), series.y.push_back(p.slope_deg),
-            series.y_error.push_back(p.error_deg);
-    spec.points.push_back(std::move(series));
-  }
+  spec.points = db::branch_series(*figure);
   const double s_low = 0.0, s_high = shape_peak_value() + 0.01;
   if (fits.combined.fit) {
     LineSeries line{
