@@ -1,21 +1,22 @@
-# Tests of analysis/: one file per header; all fast (the whole set runs in seconds).
+# Tests of analysis/: one file per header, test_NAME.cpp, in the folder of the source they test;
+# all fast (the whole set runs in seconds). The grain geometry's are the engine's
+# (tests/engine/state/test_grain_geometry.cpp).
 sandpile_add_test(analysis_tests
   SOURCES
-    analyze_command_test.cpp
-    block_average_test.cpp
-    discrete_lognormal_test.cpp
-    discrete_power_law_test.cpp
-    hurwitz_zeta_test.cpp
-    integer_series_file_test.cpp
-    likelihood_ratio_test.cpp
-    linear_fit_test.cpp
-    log_binning_test.cpp
-    plot_test.cpp
-    power_law_bootstrap_test.cpp
-    power_law_fit_test.cpp
-    shape_test.cpp
-    two_sample_test.cpp
-    waiting_times_test.cpp
+    cli/test_analyze_command.cpp
+    test_block_average.cpp
+    test_discrete_lognormal.cpp
+    test_discrete_power_law.cpp
+    test_hurwitz_zeta.cpp
+    test_integer_series_file.cpp
+    test_likelihood_ratio.cpp
+    test_linear_fit.cpp
+    test_log_binning.cpp
+    test_plot.cpp
+    test_power_law_bootstrap.cpp
+    test_power_law_fit.cpp
+    test_two_sample.cpp
+    test_waiting_times.cpp
   LIBS sandpile_analysis
   LABELS analysis)
 
@@ -24,11 +25,11 @@ sandpile_add_test(analysis_tests
 if(TARGET sandpile_analysis_db)
   sandpile_add_test(analysis_db_tests
     SOURCES
-      accuracy_test.cpp
-      db_analyses_test.cpp
-      db_end_to_end_test.cpp
-      sleeping_comparison_test.cpp
-      db_statistics_test.cpp
+      db/test_accuracy.cpp
+      db/test_db_analyses.cpp
+      db/test_db_end_to_end.cpp
+      db/test_sleeping_comparison.cpp
+      db/test_db_statistics.cpp
     LIBS sandpile_analysis_db
     LABELS analysis)
 endif()
@@ -38,9 +39,9 @@ endif()
 if(TARGET sandpile_reproduce)
   sandpile_add_test(reproduce_tests
     SOURCES
-      reproduce/agreement_test.cpp
-      reproduce/figure_registry_test.cpp
-      reproduce/report_test.cpp
+      reproduce/test_agreement.cpp
+      reproduce/test_figure_registry.cpp
+      reproduce/test_report.cpp
     LIBS sandpile_reproduce
     LABELS analysis)
 endif()

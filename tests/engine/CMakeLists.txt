@@ -14,6 +14,7 @@ sandpile_add_test(test_engine
     test_probe_measures.cpp
     test_grow_pile.cpp
     test_slope_lines.cpp
+    state/test_grain_geometry.cpp
   LIBS sandpile_engine
   LABELS engine)
 

@@ -11,8 +11,8 @@
 #include <fmt/format.h>
 #include <gtest/gtest.h>
 
-#include "db_cli.hpp"
-#include "temp_dir.hpp"
+#include "../db_cli.hpp"
+#include "../temp_dir.hpp"
 
 namespace sandpile::analysis::db {
 namespace {

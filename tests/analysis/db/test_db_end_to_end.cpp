@@ -10,10 +10,10 @@
 #include <fmt/format.h>
 #include <gtest/gtest.h>
 
-#include "db_cli.hpp"
+#include "../db_cli.hpp"
 #include "sweep/store/query.hpp"
 #include "sweep/store/schema.hpp"
-#include "temp_dir.hpp"
+#include "../temp_dir.hpp"
 
 namespace sandpile::analysis::db {
 namespace {

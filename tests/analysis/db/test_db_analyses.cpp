@@ -10,11 +10,11 @@
 
 #include "analysis/discrete_power_law.hpp"
 #include "analysis/replicates.hpp"
-#include "db_cli.hpp"
+#include "../db_cli.hpp"
 #include "engine/state/grain_geometry.hpp"
 #include "sweep/store/query.hpp"
 #include "sweep/store/schema.hpp"
-#include "temp_dir.hpp"
+#include "../temp_dir.hpp"
 
 namespace sandpile::analysis::db {
 namespace {

@@ -13,7 +13,7 @@
 #include "analysis/db/accuracy_table.hpp"
 #include "analysis/db/register_db_analyses.hpp"
 #include "sweep/store/result_store.hpp"
-#include "temp_dir.hpp"
+#include "../temp_dir.hpp"
 
 namespace sandpile::analysis::db {
 namespace {

@@ -11,8 +11,8 @@
 
 #include "analysis/discrete_power_law.hpp"
 #include "analysis/replicates.hpp"
-#include "analyze_cli.hpp"
-#include "temp_dir.hpp"
+#include "../analyze_cli.hpp"
+#include "../temp_dir.hpp"
 
 namespace sandpile::analysis {
 namespace {
