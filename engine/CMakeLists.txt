@@ -5,6 +5,7 @@ add_library(sandpile_engine STATIC
   state/world.cpp
   state/platform.cpp
   state/grain_builder.cpp
+  state/grain_geometry.cpp
   state/snapshot_of.cpp
   neighbors/verlet_list.cpp
   effects/sleep_state.cpp
@@ -19,6 +20,7 @@ add_library(sandpile_engine STATIC
   scene/scene_file.cpp
   protocol/drop_placement.cpp
   protocol/explicit_bodies.cpp
+  protocol/grow_pile.cpp
   measure/surface_profile.cpp
   measure/heap_measures.cpp
   measure/drop_measurement.cpp

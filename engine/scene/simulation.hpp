@@ -67,7 +67,6 @@ class Simulation final : public Runner {
   double dt() const override { return integrator_.dt(); }
   std::int64_t steps() const override { return steps_; }
   std::int64_t drops_done() const override { return drops_; }
-  double drop_axis_x() const override { return 0.0; }
 
   void advance(std::int64_t n) override {
     const double budget = energy_budget();
@@ -91,7 +90,7 @@ class Simulation final : public Runner {
   double potential_energy() override { return elastic_energy() + field_energy(0.0); }
 
   PileSnapshot snapshot() const override {
-    return snapshot_of(world_, spins(), drops_, drop_axis_x());
+    return snapshot_of(world_, spins(), drops_);
   }
   std::size_t memory_bytes() const override { return SimulationState::memory_bytes(*this); }
   std::vector<std::byte> checkpoint() const override { return SimulationState::save(*this); }

@@ -13,6 +13,9 @@ sandpile_add_test(test_engine
     test_sleeping.cpp
     test_probe_measures.cpp
     test_effect_list.cpp
+    test_grow_pile.cpp
+    test_slope_lines.cpp
+    state/test_grain_geometry.cpp
   LIBS sandpile_engine
   LABELS engine)
 
