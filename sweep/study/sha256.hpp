@@ -1,4 +1,4 @@
-// SHA-256 (FIPS 180-4), small and dependency-free: run ids must be stable across machines,
+// SHA-256 (FIPS 180-4), computed by OpenSSL: run ids must be stable across machines,
 // compilers and library versions, so they cannot rest on std::hash or a build-time choice.
 #pragma once
 
