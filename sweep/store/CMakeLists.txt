@@ -2,14 +2,17 @@
 # query and export, and the merge of shard files.
 add_library(sandpile_store STATIC
   drop_table.cpp
+  forget.cpp
   merge.cpp
   query.cpp
+  read_only_location.cpp
   result_store.cpp
   result_store_data.cpp
   schema.cpp
   snapshot_codec.cpp
   sqlite_db.cpp
   statement.cpp
+  stored_study.cpp
   timestamps.cpp)
 # Headers are included as "sweep/store/..." and "engine/measure/...", from the repository root.
 target_include_directories(sandpile_store PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/../..)

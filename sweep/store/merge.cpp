@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "sweep/store/drop_table.hpp"
+#include "sweep/store/read_only_location.hpp"
 #include "sweep/store/statement.hpp"
 
 namespace sandpile::store {
@@ -35,22 +36,13 @@ constexpr bool is_wall_clock(std::string_view name) {
   return false;
 }
 
-// ATTACH takes a URI so the shard opens read-only; the path is percent-encoded for it.
-std::string read_only_uri(const std::filesystem::path& path) {
-  std::string uri = "file:";
-  for (const char c : std::filesystem::absolute(path).string()) {
-    const auto u = static_cast<unsigned char>(c);
-    const bool plain = (u >= 'a' && u <= 'z') || (u >= 'A' && u <= 'Z') || (u >= '0' && u <= '9') ||
-                       c == '/' || c == '.' || c == '-' || c == '_';
-    uri += plain ? std::string(1, c) : fmt::format("%{:02X}", u);
-  }
-  return uri + "?mode=ro";
-}
-
 class Attachment {
  public:
   Attachment(SqliteDb& db, const std::filesystem::path& shard) : db_(db) {
-    db_.prepare("ATTACH DATABASE ?1 AS shard").bind_all(read_only_uri(shard)).run();
+    // A URI, so the shard opens read-only (and immutable in a directory we cannot write).
+    db_.prepare("ATTACH DATABASE ?1 AS shard")
+        .bind_all(read_only_uri(shard, read_access(shard)))
+        .run();
   }
   Attachment(const Attachment&) = delete;
   Attachment& operator=(const Attachment&) = delete;

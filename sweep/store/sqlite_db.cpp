@@ -4,6 +4,7 @@
 #include <fmt/format.h>
 #include <sqlite3.h>
 
+#include "sweep/store/read_only_location.hpp"
 #include "sweep/store/statement.hpp"
 
 namespace sandpile::store {
@@ -45,7 +46,12 @@ void SqliteDb::Closer::operator()(sqlite3* db) const {
 SqliteDb::SqliteDb(const std::filesystem::path& path, OpenMode mode)
     : path_(path.string()), mode_(mode) {
   sqlite3* raw = nullptr;
-  const int rc = sqlite3_open_v2(plain_filename(path).c_str(), &raw, open_flags(mode), nullptr);
+  // Read-only connections go through a URI: in a directory we cannot write, a WAL file is
+  // opened immutable (read_only_location.hpp). A missing file stays SQLite's to report.
+  const std::string filename = mode == OpenMode::read_only && std::filesystem::exists(path)
+                                   ? read_only_uri(path, read_access(path))
+                                   : plain_filename(path);
+  const int rc = sqlite3_open_v2(filename.c_str(), &raw, open_flags(mode), nullptr);
   db_.reset(raw);
   if (rc != SQLITE_OK) {
     const char* message = raw != nullptr ? sqlite3_errmsg(raw) : sqlite3_errstr(rc);
