@@ -1,12 +1,17 @@
 // Read-only status of a study's runs in a result store, and the cost estimate of study_check.hpp.
 #include "sweep/study/study_check.hpp"
 
+#include <fmt/format.h>
+
+#include <algorithm>
 #include <cmath>
 #include <set>
 
 #include "engine/protocol/runner.hpp"
 #include "sweep/store/schema.hpp"
 #include "sweep/store/statement.hpp"
+#include "sweep/store/stored_study.hpp"
+#include "sweep/study/study_identity.hpp"
 
 namespace sandpile::sweep {
 
@@ -16,19 +21,21 @@ std::int64_t StoredStatus::count(const std::string& status) const {
   return n;
 }
 
-StoredStatus read_stored_status(const std::filesystem::path& database,
-                                const std::vector<RunPlan>& runs) {
+StoredStatus read_stored_status(const std::filesystem::path& database, const Study& study) {
   StoredStatus out;
   // exists() first: even a read-only open must not be what creates the file.
   if (!std::filesystem::exists(database)) return out;
   out.database_exists = true;
   auto db = store::open_store_read_only(database);
   std::set<std::string> ids;
-  for (const auto& r : runs) ids.insert(r.id);
+  for (const auto& r : study.runs) ids.insert(r.id);
   auto statement = db.prepare("SELECT id, status FROM runs");
   while (statement.step()) {
     auto id = statement.column_text(0);
     if (ids.count(id)) out.status_by_id.emplace(std::move(id), statement.column_text(1));
+  }
+  if (const auto stored = store::read_stored_study(db, study.name)) {
+    out.change = study_change(study, *stored, database.string());
   }
   return out;
 }
@@ -56,6 +63,26 @@ RunCost estimate_cost(const SceneConfig& scene) {
   cost.steps_min = cost.steps_max = std::ceil(*scene.run_until_s / cost.dt_s);
   cost.disk_steps_min = cost.disk_steps_max = cost.steps_min * disks;
   return cost;
+}
+
+StudyEstimate validate_study(const Study& study) {
+  StudyEstimate estimate;
+  for (const RunPlan& run : study.runs) {
+    estimate.costs.push_back(estimate_cost(run.scene));
+    const double dt = estimate.costs.back().dt_s;
+    if (dt < smallest_sensible_dt_s) {
+      estimate.warnings.push_back(fmt::format(
+          "{}: run {} ({}): time step {:.3g} s is below {:.0e} s, so one drop takes at least "
+          "{:.3g} steps; scene.dt, or without it the stiffest pair of [material] (Y, gamma, "
+          "alpha, gamma_sp, density) and steps_per_contact, set it",
+          study.path, run.id.substr(0, 12), run.label, dt, smallest_sensible_dt_s,
+          run.scene.drops()
+              ? estimate.costs.back().steps_min /
+                    static_cast<double>(std::max<std::int64_t>(1, run.scene.drop.grains))
+              : estimate.costs.back().steps_min));
+    }
+  }
+  return estimate;
 }
 
 }  // namespace sandpile::sweep

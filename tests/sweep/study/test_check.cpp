@@ -54,7 +54,7 @@ TEST(Check, CountsRunsAlreadyInTheStoreAndLeavesItByteIdentical) {
   const auto bytes = read_bytes(db);
   const auto files = listing(dir.file(""));
 
-  const auto stored = read_stored_status(db, study.runs);
+  const auto stored = read_stored_status(db, study);
   EXPECT_TRUE(stored.database_exists);
   EXPECT_EQ(stored.status_by_id.size(), 3u);
   EXPECT_EQ(stored.count("done"), 1);
@@ -68,7 +68,7 @@ TEST(Check, CountsRunsAlreadyInTheStoreAndLeavesItByteIdentical) {
 TEST(Check, AMissingStoreIsReportedAndNotCreated) {
   TempDir dir;
   const auto study = load(inline_study("shape", sweep_text));
-  const auto stored = read_stored_status(dir.file("none.sqlite"), study.runs);
+  const auto stored = read_stored_status(dir.file("none.sqlite"), study);
   EXPECT_FALSE(stored.database_exists);
   EXPECT_TRUE(stored.status_by_id.empty());
   EXPECT_FALSE(std::filesystem::exists(dir.file("none.sqlite")));
