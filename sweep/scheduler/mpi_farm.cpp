@@ -201,7 +201,7 @@ class Farm {
       }
       case MpiTag::progress: {
         const ProgressMessage p = decode_progress_message(m.bytes);
-        context_.progress().drops_done(p.new_drops, p.resumed);
+        context_.progress().drops_done(w.claim.run_id, p.new_drops, p.resumed);
         break;
       }
       case MpiTag::outcome: {

@@ -22,7 +22,7 @@ class StoreSink final : public RunSink {
     store_.save_snapshot(run_id_, snapshot);
   }
   void drops_done(std::int64_t new_drops, std::int64_t resumed) override {
-    progress_.drops_done(new_drops, resumed);
+    progress_.drops_done(run_id_, new_drops, resumed);
   }
 
  private:

@@ -3,13 +3,29 @@
 
 #include <fmt/format.h>
 
+#include <stdexcept>
 #include <vector>
 
 #include "sweep/scheduler/owner_id.hpp"
+#include "sweep/store/stored_study.hpp"
+#include "sweep/study/study_identity.hpp"
 
 namespace sandpile::scheduler {
 
 namespace {
+
+RunWeight run_weight(const SceneConfig& scene) {
+  RunWeight weight;
+  weight.disks_per_grain = scene.model == GrainModel::composite ? 5 : 1;
+  if (scene.drops()) {
+    weight.grains = scene.drop.grains;
+  } else {
+    double disks = 0;
+    for (const auto& body : scene.bodies) disks += body.kind == BodySpec::Kind::grain ? 5 : 1;
+    weight.whole = disks * scene.run_until_s.value_or(0);
+  }
+  return weight;
+}
 
 ExecutorOptions executor_options_for(const sweep::Study& study, const SchedulerOptions& options) {
   return {options.checkpoint_every.value_or(study.checkpoint_every), study.snapshot_drops};
@@ -24,7 +40,7 @@ SweepContext::SweepContext(const sweep::Study& study, const SchedulerOptions& op
       store_(options.db),
       scope_(prepare()),
       before_(scope_.counts),
-      progress_(scope_.progress),
+      progress_(scope_.progress, scope_.weights),
       leases_(store_, options.lease) {}
 
 SweepContext::Scope SweepContext::prepare() {
@@ -32,6 +48,13 @@ SweepContext::Scope SweepContext::prepare() {
   for (const sweep::RunPlan& plan : study_.runs) {
     specs.push_back(plan.spec());
     plans_.emplace(plan.id, &plan);
+  }
+  // One name, one content: an edited study under a stored name is refused before anything of
+  // it is written (study_identity.hpp).
+  if (const auto stored = store::read_stored_study(store_.db(), study_.name)) {
+    if (const auto change = sweep::study_change(study_, *stored, options_.db.string())) {
+      throw std::runtime_error(*change);
+    }
   }
   store_.register_study(study_.name, study_.text, specs);
   if (options_.retry_failed) {
@@ -49,7 +72,7 @@ SweepContext::Scope SweepContext::prepare() {
       store_.release_run(run.id, *run.lease_owner);
     }
   }
-  Scope scope{counts_in_scope(), {}};
+  Scope scope{counts_in_scope(), {}, {}};
   scope.progress = {scope.counts.done, 0, scope.counts.failed,
                     scope.counts.pending + scope.counts.running, 0};
   const std::vector<store::RunInfo> runs = store_.list_runs(study_.name);
@@ -59,6 +82,7 @@ SweepContext::Scope SweepContext::prepare() {
         runs[k].status == store::RunStatus::pending || runs[k].status == store::RunStatus::running;
     if (in_scope(k) && open && plan != plans_.end()) {
       scope.progress.drops_remaining += plan->second->scene.drop.grains;
+      scope.weights.emplace(runs[k].id, run_weight(plan->second->scene));
     }
   }
   return scope;
@@ -120,7 +144,7 @@ void SweepContext::record(const store::Claim& claim, const std::string& owner,
     // Another process holds the run now; whatever we computed is not ours to write.
     fmt::print(stderr, "sandpile run: lost the lease of run {} ({}); left to its new owner\n",
                claim.run_id, plan.label);
-    progress_.run_released();
+    progress_.run_released(claim.run_id);
     return;
   }
   switch (outcome.kind) {
@@ -129,15 +153,15 @@ void SweepContext::record(const store::Claim& claim, const std::string& owner,
                                    outcome.results,      outcome.wall_s, host_name(),
                                    options_.code_version};
       store_.finish_run(run);
-      progress_.run_finished();
+      progress_.run_finished(claim.run_id);
       std::lock_guard lock(tally_mutex_);
       ++finished_;
       break;
     }
     case OutcomeKind::failed: {
       store_.fail_run(claim.run_id, owner, outcome.reason);
-      progress_.run_failed(plan.scene.drop.grains -
-                           static_cast<std::int64_t>(outcome.drops.size()));
+      progress_.run_failed(
+          claim.run_id, plan.scene.drop.grains - static_cast<std::int64_t>(outcome.drops.size()));
       fmt::print(stderr, "sandpile run: run {} ({}) failed: {}\n", claim.run_id, plan.label,
                  outcome.reason);
       std::lock_guard lock(tally_mutex_);
@@ -146,7 +170,7 @@ void SweepContext::record(const store::Claim& claim, const std::string& owner,
     }
     case OutcomeKind::interrupted: {
       store_.release_run(claim.run_id, owner);
-      progress_.run_released();
+      progress_.run_released(claim.run_id);
       std::lock_guard lock(tally_mutex_);
       ++interrupted_;
       break;

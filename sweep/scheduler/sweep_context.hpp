@@ -16,8 +16,9 @@ namespace sandpile::scheduler {
 
 class SweepContext {
  public:
-  // Opens the store, registers the study (idempotent), resets failed runs on --retry-failed
-  // and frees the runs of dead processes on this host.
+  // Opens the store, refuses a study stored under its name with other content (throws
+  // std::runtime_error saying what changed), registers the study (idempotent), resets failed
+  // runs on --retry-failed and frees the runs of dead processes on this host.
   SweepContext(const sweep::Study& study, const SchedulerOptions& options);
 
   store::ResultStore& store() { return store_; }
@@ -43,6 +44,7 @@ class SweepContext {
   struct Scope {
     store::StatusCounts counts;
     ProgressCounts progress;
+    std::map<std::string, RunWeight, std::less<>> weights;  // the open runs in scope
   };
   Scope prepare();
   bool in_scope(std::size_t position) const;

@@ -39,7 +39,7 @@ void work(SweepContext& context, const std::string& owner) {
       // The file refused a write of this run (lease lost meanwhile, disk full): the run stays
       // with whoever holds it, or is taken over when its lease expires.
       context.leases().forget(claim.run_id);
-      context.progress().run_released();
+      context.progress().run_released(claim.run_id);
       fmt::print(stderr, "sandpile run: run {} ({}) left unfinished: {}\n", claim.run_id,
                  plan->label, e.what());
     }
