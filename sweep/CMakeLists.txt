@@ -20,8 +20,10 @@ target_link_libraries(sandpile_cli PUBLIC sandpile_engine sandpile_render CLI11:
   PRIVATE sandpile_study sandpile_scheduler sandpile_store sandpile_warnings)
 
 add_executable(sandpile cli/main.cpp cli/check_command.cpp cli/run_command.cpp cli/store_commands.cpp
-  cli/drops_so_far.cpp)
-target_link_libraries(sandpile PRIVATE sandpile_cli sandpile_study sandpile_scheduler sandpile_warnings)
+  cli/drops_so_far.cpp cli/forget_command.cpp cli/cost_rate.cpp cli/unexpected_arguments.cpp)
+find_package(nlohmann_json REQUIRED)
+target_link_libraries(sandpile PRIVATE sandpile_cli sandpile_study sandpile_scheduler sandpile_store
+  nlohmann_json::nlohmann_json sandpile_warnings)
 if(TARGET sandpile_analysis)
   target_link_libraries(sandpile PRIVATE sandpile_analysis)
   target_compile_definitions(sandpile PRIVATE SANDPILE_HAVE_ANALYSIS=1)

@@ -2,8 +2,10 @@
 #include "analysis/db/analysis_record.hpp"
 
 #include <fmt/format.h>
+#include <unistd.h>
 
 #include "analysis/db/json_object.hpp"
+#include "sweep/store/read_only_location.hpp"
 #include "sweep/store/result_store.hpp"
 #include "sweep/store/schema.hpp"
 #include "sweep/store/statement.hpp"
@@ -38,6 +40,10 @@ Result<SaveOutcome> save_analysis_result(const std::filesystem::path& database,
           s.column_text(1) == identity.options_json && s.column_text(2) == run_ids &&
           s.column_text(3) == result_json)
         return SaveOutcome::unchanged;
+    }
+    if (::access(database.c_str(), W_OK) != 0 ||
+        store::read_access(database) == store::ReadAccess::immutable) {
+      return SaveOutcome::read_only;
     }
     store::ResultStore store(database);
     store.save_analysis({key, identity.analysis, identity.options_json, run_ids, result_json});

@@ -19,7 +19,8 @@ struct AnalysisIdentity {
 // 64 hex digits: SHA-256 of the analysis name, options and run ids, NUL-separated.
 std::string analysis_key(const AnalysisIdentity& identity);
 
-enum class SaveOutcome { stored, unchanged };
+// read_only: the store cannot be written here (a read-only file or directory); nothing cached.
+enum class SaveOutcome { stored, unchanged, read_only };
 
 // Opens the database read-write for this insert only (store::ResultStore::save_analysis), and
 // not at all when an identical row is already there.

@@ -60,7 +60,9 @@ void store_and_report(const DatabaseOptions& o, const AnalyzeIo& io,
                result_json.substr(1));
   } else {
     fmt::print(io.out, "analyses row {} ({})\n", key.substr(0, 16),
-               *saved == SaveOutcome::stored ? "stored" : "unchanged, already stored");
+               *saved == SaveOutcome::stored      ? "stored"
+               : *saved == SaveOutcome::unchanged ? "unchanged, already stored"
+                                                  : "not stored: the store is read-only here");
   }
 }
 

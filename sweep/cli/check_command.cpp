@@ -1,17 +1,21 @@
-// `sandpile check STUDY.toml [--db RESULTS.sqlite] [--json]`: validates a study and shows what
-// `sandpile run` would do — the runs, which are already done, and what they cost — without
-// running or writing anything (the database is opened read-only, and only if it exists).
+// `sandpile check STUDY.toml [--db RESULTS.sqlite] [--json]`: validates a study exactly as
+// `run` does (sweep::validate_study) and shows what `run` would do — the runs, which are
+// already done, what they cost in steps and in wall time — without running or writing anything
+// (the database is opened read-only, and only if it exists).
 #include <fmt/format.h>
-#include <CLI/CLI.hpp>
-
 #include <fmt/ranges.h>
 
+#include <CLI/CLI.hpp>
 #include <cstdio>
 #include <memory>
+#include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
 #include <vector>
 
-#include "sweep/study/canonical_json.hpp"
+#include "sweep/cli/commands.hpp"
+#include "sweep/cli/cost_rate.hpp"
+#include "sweep/scheduler/progress.hpp"
 #include "sweep/study/study.hpp"
 #include "sweep/study/study_check.hpp"
 
@@ -37,6 +41,14 @@ struct Totals {
   }
 };
 
+struct Report {
+  sweep::Study study;
+  sweep::StudyEstimate estimate;
+  sweep::StoredStatus stored;
+  Totals all, remaining;
+  CostRate rate;
+};
+
 std::string status_of(const sweep::StoredStatus& stored, const std::string& id) {
   const auto it = stored.status_by_id.find(id);
   return it == stored.status_by_id.end() ? "new" : it->second;
@@ -46,101 +58,127 @@ std::string l_over_r_text(const SceneConfig& s) {
   return s.model == GrainModel::composite ? fmt::format("{}", s.grain.l_over_r) : "-";
 }
 
-std::string totals_json(const Totals& t) {
-  return fmt::format(
-      "{{\"drops\":{},\"steps_min\":{},\"steps_max\":{},\"disk_steps_min\":{},"
-      "\"disk_steps_max\":{}}}",
-      t.drops, sweep::json_number(t.steps_min), sweep::json_number(t.steps_max),
-      sweep::json_number(t.disk_steps_min), sweep::json_number(t.disk_steps_max));
+std::string wall_text(const Totals& t, const CostRate& rate) {
+  const WallTime w = wall_time(t.disk_steps_min, t.disk_steps_max, rate);
+  return fmt::format("{} to {}", scheduler::duration_text(w.min_s),
+                     scheduler::duration_text(w.max_s));
 }
 
-void print_text(const sweep::Study& study, const std::vector<sweep::RunCost>& costs,
-                const CheckOptions& o, const sweep::StoredStatus& stored, const Totals& all,
-                const Totals& remaining) {
+void print_text(const Report& r, const CheckOptions& o) {
+  const sweep::Study& study = r.study;
   fmt::print("study '{}' ({}): {} runs\n", study.name, study.path, study.runs.size());
   const bool db = !o.database.empty();
   fmt::print("  {:<12}  {}{:>6}  {:>7}  {:<9}  {:>6}  {:>9}  {}\n", "id", db ? "status   " : "",
              "seed", "grains", "model", "L/r", "dt [s]", "label");
   for (std::size_t k = 0; k < study.runs.size(); ++k) {
-    const auto& r = study.runs[k];
-    const auto status = db ? fmt::format("{:<9}", status_of(stored, r.id)) : std::string();
-    fmt::print("  {:<12}  {}{:>6}  {:>7}  {:<9}  {:>6}  {:>9.3g}  {}\n", r.id.substr(0, 12), status,
-               r.seed, r.scene.drop.grains,
-               r.scene.model == GrainModel::composite ? "composite" : "disk",
-               l_over_r_text(r.scene), costs[k].dt_s, r.label);
+    const auto& run = study.runs[k];
+    const auto status = db ? fmt::format("{:<9}", status_of(r.stored, run.id)) : std::string();
+    fmt::print("  {:<12}  {}{:>6}  {:>7}  {:<9}  {:>6}  {:>9.3g}  {}\n", run.id.substr(0, 12),
+               status, run.seed, run.scene.drop.grains,
+               run.scene.model == GrainModel::composite ? "composite" : "disk",
+               l_over_r_text(run.scene), r.estimate.costs[k].dt_s, run.label);
   }
-  if (db && !stored.database_exists) {
+  if (db && !r.stored.database_exists) {
     fmt::print("database {} does not exist: no run is done yet (sandpile run creates it)\n",
                o.database);
   } else if (db) {
-    const auto known = static_cast<std::int64_t>(stored.status_by_id.size());
+    const auto known = static_cast<std::int64_t>(r.stored.status_by_id.size());
     fmt::print(
         "database {}: {} of {} runs done ({} failed, {} running, {} pending, {} not in the "
         "database)\n",
-        o.database, stored.count("done"), study.runs.size(), stored.count("failed"),
-        stored.count("running"), stored.count("pending"),
+        o.database, r.stored.count("done"), study.runs.size(), r.stored.count("failed"),
+        r.stored.count("running"), r.stored.count("pending"),
         static_cast<std::int64_t>(study.runs.size()) - known);
   }
+  if (r.stored.change) fmt::print("`sandpile run` would refuse it: {}\n", *r.stored.change);
   fmt::print("checkpoint every {} drops; snapshots at drops [{}]\n", study.checkpoint_every,
              fmt::join(study.snapshot_drops, ", "));
-  const auto line = [](const char* what, const Totals& t) {
-    fmt::print("cost, {}: {} drops, {:.3g} to {:.3g} steps, {:.3g} to {:.3g} disk-steps\n", what,
-               t.drops, t.steps_min, t.steps_max, t.disk_steps_min, t.disk_steps_max);
+  const bool not_done = db && r.stored.database_exists;
+  const auto line = [&](const char* what, const Totals& t) {
+    fmt::print(
+        "cost, {}: {} drops, {:.3g} to {:.3g} steps, {:.3g} to {:.3g} disk-steps; one core: {}\n",
+        what, t.drops, t.steps_min, t.steps_max, t.disk_steps_min, t.disk_steps_max,
+        wall_text(t, r.rate));
   };
-  line("all runs", all);
-  if (db && stored.database_exists) line("runs not done", remaining);
+  line("all runs", r.all);
+  if (not_done) line("runs not done", r.remaining);
   fmt::print(
       "  (steps per drop from free fall plus settle window to the per-drop cap, over dt; "
-      "disk-steps "
-      "weight drop k by the k grains' disks; see sweep/study/study_check.hpp)\n");
+      "disk-steps weight drop k by the k grains' disks; see sweep/study/study_check.hpp; wall "
+      "time at {:.3g} disk-steps/s, {})\n",
+      r.rate.disk_steps_per_s, r.rate.source);
+  const Totals& to_run = not_done ? r.remaining : r.all;
+  const WallTime w = wall_time(to_run.disk_steps_min, to_run.disk_steps_max, r.rate);
+  if (w.min_s > force_threshold_core_s) {
+    fmt::print("warning: {}: at least {} of one core; `sandpile run` asks for --force\n",
+               study.path, scheduler::duration_text(w.min_s));
+  }
+  for (const std::string& warning : r.estimate.warnings) fmt::print("warning: {}\n", warning);
 }
 
-void print_json(const sweep::Study& study, const std::vector<sweep::RunCost>& costs,
-                const CheckOptions& o, const sweep::StoredStatus& stored, const Totals& all,
-                const Totals& remaining) {
-  using sweep::json_number, sweep::json_string;
-  std::string runs;
-  for (std::size_t k = 0; k < study.runs.size(); ++k) {
-    const auto& r = study.runs[k];
-    const auto status =
-        o.database.empty() ? std::string("null") : json_string(status_of(stored, r.id));
-    runs += fmt::format(
-        "{}{{\"id\":{},\"label\":{},\"seed\":{},\"grains\":{},\"status\":{},\"dt_s\":{},"
-        "\"params\":{}}}",
-        k ? "," : "", json_string(r.id), json_string(r.label), r.seed, r.scene.drop.grains, status,
-        json_number(costs[k].dt_s), r.params_json);
+nlohmann::json totals_json(const Totals& t, const CostRate& rate) {
+  const WallTime w = wall_time(t.disk_steps_min, t.disk_steps_max, rate);
+  return {{"drops", t.drops},
+          {"steps_min", t.steps_min},
+          {"steps_max", t.steps_max},
+          {"disk_steps_min", t.disk_steps_min},
+          {"disk_steps_max", t.disk_steps_max},
+          {"core_s_min", w.min_s},
+          {"core_s_max", w.max_s}};
+}
+
+void print_json(const Report& r, const CheckOptions& o) {
+  using nlohmann::json;
+  json runs = json::array();
+  for (std::size_t k = 0; k < r.study.runs.size(); ++k) {
+    const auto& run = r.study.runs[k];
+    runs.push_back({{"id", run.id},
+                    {"label", run.label},
+                    {"seed", run.seed},
+                    {"grains", run.scene.drop.grains},
+                    {"status", o.database.empty() ? json() : json(status_of(r.stored, run.id))},
+                    {"dt_s", r.estimate.costs[k].dt_s},
+                    {"params", json::parse(run.params_json)}});
   }
-  std::string database = "null";
-  if (!o.database.empty())
-    database = fmt::format(
-        "{{\"path\":{},\"exists\":{},\"done\":{},\"failed\":{},\"running\":{},\"pending\":{},"
-        "\"not_registered\":{}}}",
-        json_string(o.database), stored.database_exists, stored.count("done"),
-        stored.count("failed"), stored.count("running"), stored.count("pending"),
-        study.runs.size() - stored.status_by_id.size());
-  fmt::print(
-      "{{\"study\":{},\"file\":{},\"checkpoint_every\":{},\"snapshots\":[{}],\"runs\":[{}],"
-      "\"database\":{},\"cost\":{{\"all\":{},\"not_done\":{}}}}}\n",
-      json_string(study.name), json_string(study.path), study.checkpoint_every,
-      fmt::join(study.snapshot_drops, ","), runs, database, totals_json(all),
-      totals_json(remaining));
+  json database;
+  if (!o.database.empty()) {
+    database = {{"path", o.database},
+                {"exists", r.stored.database_exists},
+                {"done", r.stored.count("done")},
+                {"failed", r.stored.count("failed")},
+                {"running", r.stored.count("running")},
+                {"pending", r.stored.count("pending")},
+                {"not_registered", r.study.runs.size() - r.stored.status_by_id.size()},
+                {"study_change", r.stored.change ? json(*r.stored.change) : json()}};
+  }
+  const json report = {
+      {"study", r.study.name},
+      {"file", r.study.path},
+      {"checkpoint_every", r.study.checkpoint_every},
+      {"snapshots", r.study.snapshot_drops},
+      {"runs", runs},
+      {"database", database},
+      {"cost",
+       {{"all", totals_json(r.all, r.rate)}, {"not_done", totals_json(r.remaining, r.rate)}}},
+      {"disk_steps_per_s", {{"value", r.rate.disk_steps_per_s}, {"source", r.rate.source}}},
+      {"warnings", r.estimate.warnings}};
+  fmt::print("{}\n", report.dump());
 }
 
 void run_check(const CheckOptions& o) {
-  const auto study = sweep::load_study(o.study);
-  sweep::StoredStatus stored;
-  if (!o.database.empty()) stored = sweep::read_stored_status(o.database, study.runs);
-  std::vector<sweep::RunCost> costs;
-  Totals all, remaining;
-  for (const auto& r : study.runs) {
-    costs.push_back(sweep::estimate_cost(r.scene));
-    all.add(r.scene, costs.back());
-    if (status_of(stored, r.id) != "done") remaining.add(r.scene, costs.back());
+  Report r{sweep::load_study(o.study), {}, {}, {}, {}, {}};
+  r.estimate = sweep::validate_study(r.study);
+  if (!o.database.empty()) r.stored = sweep::read_stored_status(o.database, r.study);
+  for (std::size_t k = 0; k < r.study.runs.size(); ++k) {
+    const auto& run = r.study.runs[k];
+    r.all.add(run.scene, r.estimate.costs[k]);
+    if (status_of(r.stored, run.id) != "done") r.remaining.add(run.scene, r.estimate.costs[k]);
   }
+  r.rate = cost_rate(o.database);
   if (o.json)
-    print_json(study, costs, o, stored, all, remaining);
+    print_json(r, o);
   else
-    print_text(study, costs, o, stored, all, remaining);
+    print_text(r, o);
 }
 
 }  // namespace
@@ -148,7 +186,9 @@ void run_check(const CheckOptions& o) {
 void register_check_command(CLI::App& app) {
   auto options = std::make_shared<CheckOptions>();
   auto* cmd = app.add_subcommand(
-      "check", "Validate a study file and show its runs, those already done, and their cost");
+      "check",
+      "Validate a study file (as run does) and show its runs, those already done, and their "
+      "cost in steps and in wall time");
   cmd->add_option("study", options->study, "Study file (TOML)")->required();
   cmd->add_option("--db", options->database,
                   "Result store to compare with (opened read-only; never created)");

@@ -5,6 +5,8 @@
 #include "analysis/reproduce/reproduce_command.hpp"
 #include "engine/render/font_caches.hpp"
 #include "sweep/cli/commands.hpp"
+#include "sweep/cli/exit_codes.hpp"
+#include "sweep/cli/unexpected_arguments.hpp"
 #ifdef SANDPILE_HAVE_ANALYSIS_DB
 #include "analysis/db/register_db_analyses.hpp"
 #elif defined(SANDPILE_HAVE_ANALYSIS)
@@ -17,25 +19,36 @@ int main(int argc, char** argv) {
       "1994)"};
   app.set_version_flag("--version", SANDPILE_VERSION);
   app.require_subcommand(1);
+  app.footer(sandpile::cli::exit_code::help_text);
   sandpile::cli::register_simulate_command(app);
   sandpile::cli::register_bench_command(app);
   sandpile::cli::register_check_command(app);
   sandpile::cli::register_run_command(app);
   sandpile::cli::register_store_commands(app);
+  sandpile::cli::register_forget_command(app);
   sandpile::reproduce::register_reproduce_command(app);
 #ifdef SANDPILE_HAVE_ANALYSIS_DB
   sandpile::analysis::db::register_analyze_with_database(app);
 #elif defined(SANDPILE_HAVE_ANALYSIS)
   sandpile::analysis::register_analyze_command(app);
 #endif
-  int status = 0;
+  namespace exit_code = sandpile::cli::exit_code;
+  int status = exit_code::ok;
   try {
     app.parse(argc, argv);
+  } catch (const CLI::RuntimeError& e) {
+    status = e.get_exit_code();  // a command's own status; it has said why
+  } catch (const CLI::RequiredError& e) {
+    status = sandpile::cli::report_unexpected_arguments(app) ? exit_code::usage
+             : app.exit(e) != 0                              ? exit_code::usage
+                                                             : exit_code::ok;
   } catch (const CLI::ParseError& e) {
-    status = app.exit(e);
+    // CLI11's own codes (105-109) mean nothing to shells and workflow engines; 2 is the
+    // usage error of POSIX tools.
+    status = app.exit(e) != 0 ? exit_code::usage : exit_code::ok;
   } catch (const std::exception& e) {
     fmt::print(stderr, "sandpile: {}\n", e.what());
-    status = 1;
+    status = exit_code::error;
   }
   // cairo's text leaves fontconfig caches behind; release them so leak checkers stay quiet.
   sandpile::render::release_font_caches();

@@ -1,16 +1,23 @@
 // `sandpile run STUDY.toml --db RESULTS.sqlite`: the same command starts a sweep and resumes
-// it. Exit status: 0 when every run in scope is done, 3 when some failed (see `status`),
-// 128 + signal when stopped by SIGINT/SIGTERM after checkpointing.
+// it. Before the store is opened, the study is validated exactly as `check` validates it
+// (sweep::validate_study) and its cost is weighed: nothing is written for a study that cannot
+// run, or that would run for more than a week of one core without --force. Exit statuses:
+// exit_codes.hpp.
 #include <fmt/format.h>
 
 #include <CLI/CLI.hpp>
 #include <chrono>
 #include <memory>
+#include <stdexcept>
 #include <string>
 
 #include "sweep/cli/commands.hpp"
+#include "sweep/cli/cost_rate.hpp"
+#include "sweep/cli/exit_codes.hpp"
+#include "sweep/scheduler/progress.hpp"
 #include "sweep/scheduler/scheduler.hpp"
 #include "sweep/study/study.hpp"
+#include "sweep/study/study_check.hpp"
 
 namespace sandpile::cli {
 
@@ -25,22 +32,71 @@ struct RunOptions {
   bool mpi = false;
   std::int64_t checkpoint_every = -1;  // -1: the study's
   bool quiet = false;
+  bool force = false;
   int progress_every_s = 10;
 };
 
+// The runs this command would start (not done; failed ones only with --retry-failed), their
+// estimated time on one core, and the refusal beyond the limit. Reads the store read-only.
+void weigh_cost(const sweep::Study& study, const sweep::StudyEstimate& estimate,
+                const RunOptions& o, const store::Shard& shard) {
+  const sweep::StoredStatus stored = sweep::read_stored_status(o.db, study);
+  double disk_steps_min = 0, disk_steps_max = 0;
+  std::int64_t runs = 0;
+  for (std::size_t k = 0; k < study.runs.size(); ++k) {
+    if (static_cast<std::int64_t>(k) % shard.count != shard.index) continue;
+    const auto it = stored.status_by_id.find(study.runs[k].id);
+    const std::string status = it == stored.status_by_id.end() ? "new" : it->second;
+    if (status == "done" || (status == "failed" && !o.retry_failed)) continue;
+    disk_steps_min += estimate.costs[k].disk_steps_min;
+    disk_steps_max += estimate.costs[k].disk_steps_max;
+    ++runs;
+  }
+  if (runs == 0) return;
+  const CostRate rate = cost_rate(o.db);
+  const WallTime wall = wall_time(disk_steps_min, disk_steps_max, rate);
+  if (!o.quiet) {
+    fmt::print(stderr,
+               "sandpile run: {} run(s) to run, estimated {} to {} of one core ({:.3g} "
+               "disk-steps/s, {})\n",
+               runs, scheduler::duration_text(wall.min_s), scheduler::duration_text(wall.max_s),
+               rate.disk_steps_per_s, rate.source);
+  }
+  if (wall.min_s > force_threshold_core_s && !o.force) {
+    fmt::print(stderr,
+               "sandpile run: {}: these runs need at least {} of one core ({:.3g} disk-steps), "
+               "more than the {} a run starts without asking; `sandpile check {}` shows each "
+               "run's time step and cost. Nothing was written. Run again with --force to start "
+               "anyway\n",
+               study.path, scheduler::duration_text(wall.min_s), disk_steps_min,
+               scheduler::duration_text(force_threshold_core_s), study.path);
+    throw CLI::RuntimeError(exit_code::not_confirmed);
+  }
+}
+
 void run(const RunOptions& o) {
-  const sweep::Study study = sweep::load_study(o.study);
   scheduler::SchedulerOptions options;
   options.db = o.db;
   options.threads = o.threads;
   options.retry_failed = o.retry_failed;
-  if (!o.shard.empty()) options.shard = scheduler::parse_shard(o.shard);
+  try {
+    if (!o.shard.empty()) options.shard = scheduler::parse_shard(o.shard);
+  } catch (const std::invalid_argument& e) {
+    throw CLI::ValidationError(e.what());  // a usage error (exit 2)
+  }
   if (o.checkpoint_every >= 0) options.checkpoint_every = o.checkpoint_every;
   options.quiet = o.quiet;
   options.progress_interval = std::chrono::seconds(o.progress_every_s);
 #ifdef SANDPILE_VERSION
   options.code_version = SANDPILE_VERSION;
 #endif
+  const sweep::Study study = sweep::load_study(o.study);
+  const sweep::StudyEstimate estimate = sweep::validate_study(study);
+  for (const std::string& warning : estimate.warnings) {
+    fmt::print(stderr, "sandpile run: warning: {}\n", warning);
+  }
+  // Under MPI every rank gets here and reads the store read-only, so all refuse alike.
+  weigh_cost(study, estimate, o, options.shard);
   const scheduler::SweepSummary summary =
       o.mpi ? scheduler::run_sweep_mpi(study, options) : scheduler::run_sweep(study, options);
   if (summary.mpi_worker) return;
@@ -48,14 +104,22 @@ void run(const RunOptions& o) {
   if (summary.stop_signal != 0) {
     fmt::print(stderr, "sandpile run: stopped by signal {}; run the same command to resume\n",
                summary.stop_signal);
-    throw CLI::RuntimeError(128 + summary.stop_signal);
+    throw CLI::RuntimeError(exit_code::signal_base + summary.stop_signal);
   }
   if (summary.after.failed > 0) {
     fmt::print(stderr,
                "sandpile run: {} run(s) failed; `sandpile status {}` lists the reasons, "
                "--retry-failed runs them again\n",
                summary.after.failed, o.db);
-    throw CLI::RuntimeError(3);
+    throw CLI::RuntimeError(exit_code::runs_failed);
+  }
+  if (summary.after.done != summary.after.total()) {
+    fmt::print(stderr,
+               "sandpile run: {} of {} run(s) not done ({} running in another process, {} "
+               "pending); run the same command again once they are free\n",
+               summary.after.total() - summary.after.done, summary.after.total(),
+               summary.after.running, summary.after.pending);
+    throw CLI::RuntimeError(exit_code::runs_incomplete);
   }
 }
 
@@ -66,7 +130,9 @@ void register_run_command(CLI::App& app) {
   auto* cmd = app.add_subcommand(
       "run",
       "Run (or resume) every run of a study not yet done, storing the results in a database. "
-      "Exit status 0: all done; 3: some runs failed; 128+N: stopped by signal N");
+      "Exit status 0: every run in scope (the study, or its --shard) done; 1: bad study or "
+      "store; 2: usage; 3: some runs failed; 4: some still pending or running elsewhere; 5: "
+      "cost over a week of one core without --force; 128+N: stopped by signal N");
   cmd->add_option("study", o->study, "Study file (TOML)")->required();
   cmd->add_option("--db", o->db, "Result store (SQLite), created when missing")->required();
   cmd->add_option("--threads", o->threads, "Worker threads (default: all cores)")
@@ -80,6 +146,8 @@ void register_run_command(CLI::App& app) {
                   "Drops between checkpoints of a run (0: only on SIGINT/SIGTERM); default: "
                   "the study's")
       ->check(CLI::NonNegativeNumber);
+  cmd->add_flag("--force", o->force,
+                "Start even when the estimated cost is over a week of one core");
   cmd->add_flag("--quiet,-q", o->quiet, "No progress or summary on stderr");
   cmd->add_option("--progress-every", o->progress_every_s,
                   "Seconds between progress lines when stderr is not a terminal")
