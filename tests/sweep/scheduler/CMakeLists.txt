@@ -8,6 +8,9 @@ sandpile_add_test(test_scheduler
     test_sweep_process.cpp
     test_kill_resume.cpp
     test_shard_mpi.cpp
+    test_store_safety.cpp
+    test_read_only_store.cpp
+    test_progress.cpp
   LIBS sandpile_scheduler sandpile_store
   LABELS sweep)
 # The MPI test needs to know whether `sandpile run --mpi` exists in this build.
