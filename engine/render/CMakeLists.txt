@@ -7,6 +7,7 @@ add_library(sandpile_render STATIC
   font_caches.cpp
   picture_decorations.cpp
   picture_layout.cpp
+  particle_dump.cpp
   pile_picture.cpp
   snapshot_check.cpp
   text_file.cpp

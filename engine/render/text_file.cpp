@@ -27,17 +27,27 @@ RenderError os_error(std::string_view verb, const std::filesystem::path& file, i
 constexpr std::array<std::pair<char, std::string_view>, 5> xml_entities{
     {{'&', "&amp;"}, {'<', "&lt;"}, {'>', "&gt;"}, {'"', "&quot;"}, {'\'', "&apos;"}}};
 
-}  // namespace
-
-std::optional<RenderError> write_text_file(const std::filesystem::path& file,
-                                           std::string_view text) {
-  File f{std::fopen(file.c_str(), "wb")};
+std::optional<RenderError> put_text(const std::filesystem::path& file, std::string_view text,
+                                    const char* mode) {
+  File f{std::fopen(file.c_str(), mode)};
   if (!f) return os_error("write", file, errno);
   if (std::fwrite(text.data(), 1, text.size(), f.get()) != text.size())
     return os_error("write", file, errno);
   // fclose flushes; a full disk shows up only here.
   if (std::fclose(f.release()) != 0) return os_error("write", file, errno);
   return std::nullopt;
+}
+
+}  // namespace
+
+std::optional<RenderError> write_text_file(const std::filesystem::path& file,
+                                           std::string_view text) {
+  return put_text(file, text, "wb");
+}
+
+std::optional<RenderError> append_text_file(const std::filesystem::path& file,
+                                            std::string_view text) {
+  return put_text(file, text, "ab");
 }
 
 std::variant<std::string, RenderError> read_text_file(const std::filesystem::path& file) {

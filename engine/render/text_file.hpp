@@ -14,6 +14,9 @@ namespace sandpile::render {
 
 std::optional<RenderError> write_text_file(const std::filesystem::path& file,
                                            std::string_view text);
+// Adds text at the end of file (creating it), for series of frames in one file.
+std::optional<RenderError> append_text_file(const std::filesystem::path& file,
+                                            std::string_view text);
 
 std::variant<std::string, RenderError> read_text_file(const std::filesystem::path& file);
 

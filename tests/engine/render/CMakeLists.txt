@@ -3,6 +3,7 @@ sandpile_add_test(test_render
   SOURCES
     release_font_caches_at_exit.cpp
     test_colour.cpp
+    test_particle_dump.cpp
     test_picture_layout.cpp
     test_pile_picture.cpp
     test_snapshot_check.cpp
