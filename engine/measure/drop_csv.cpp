@@ -5,9 +5,6 @@
 namespace sandpile {
 
 void write_drop_csv_header(std::FILE* out) {
-  fmt::print(out, "# sandpile per-drop records; units:");
-  for (const auto& c : drop_columns) fmt::print(out, " {}[{}]", c.name, c.unit);
-  fmt::print(out, "\n");
   for (std::size_t k = 0; k < drop_columns.size(); ++k)
     fmt::print(out, "{}{}", k ? "," : "", drop_columns[k].name);
   fmt::print(out, "\n");

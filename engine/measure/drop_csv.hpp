@@ -1,4 +1,6 @@
-// Per-drop records as CSV, columns and units straight from drop_columns.
+// Per-drop records as CSV, columns straight from drop_columns. The first line is the header and
+// nothing else, so that Python's csv module, pandas and R read the file without options; the
+// names carry the SI units (_s, _deg, _kg, _m) and the rest are counts or 0/1 flags.
 #pragma once
 
 #include <cstdio>

@@ -10,6 +10,7 @@ sandpile_add_test(test_engine
     test_determinism.cpp
     test_sizes.cpp
     test_measure.cpp
+    test_drop_csv.cpp
     test_sleeping.cpp
     test_probe_measures.cpp
   LIBS sandpile_engine
