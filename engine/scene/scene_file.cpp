@@ -208,6 +208,13 @@ SceneConfig parse_scene(const toml::table& root, const std::string& source) {
   if (c.drops() && !c.has(effect_gravity))
     throw SceneError(source, 0, "scene.effects",
                      "\"gravity\" for drop-and-relax ([drop] grains > 0)");
+  // grains = 0 written out is the mistake, not a missing [run] section.
+  const auto* drop = root.get("drop");
+  const auto* grains = drop && drop->is_table() ? drop->as_table()->get("grains") : nullptr;
+  if (!c.drops() && c.bodies.empty() && grains)
+    throw SceneError(source, static_cast<int>(grains->source().begin.line), "drop.grains",
+                     "an integer ≥ 1, the grains to drop; got 0, and the scene has no [[body]] "
+                     "to integrate instead");
   if (!c.drops() && !c.run_until_s)
     throw SceneError(source, 0, "run.until",
                      "a duration in s for explicit bodies, or [drop] grains > 0");

@@ -3,9 +3,11 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
 #include <map>
 #include <set>
+#include <sstream>
 
 #include "engine/scene/scene_file.hpp"
 #include "engine/scene/table_reader.hpp"
@@ -18,6 +20,22 @@ namespace {
 
 int line_of(const toml::node& n) {
   return static_cast<int>(n.source().begin.line);
+}
+
+// TOML has nan and inf; no scene key takes them, and run ids (canonical JSON) cannot hold them.
+bool has_non_finite(const toml::node& n) {
+  if (const auto* f = n.as_floating_point()) return !std::isfinite(f->get());
+  if (const auto* a = n.as_array())
+    return std::any_of(a->begin(), a->end(), [](const toml::node& e) { return has_non_finite(e); });
+  return false;
+}
+
+void require_finite(const toml::node& value, int line, const std::string& key,
+                    const std::string& source) {
+  if (!has_non_finite(value)) return;
+  std::ostringstream text;
+  value.visit([&](const auto& v) { text << v; });
+  throw SceneError(source, line, key, fmt::format("finite numbers; got {}", text.str()));
 }
 
 // Flattens nested tables (`grain.L_over_r = ...` unquoted is a table in TOML) into dotted keys,
@@ -147,7 +165,10 @@ SweepPlan read_sweep(const toml::table* sweep, const toml::table& base, const st
     if (keys.empty())
       throw SceneError(source, line_of(table), origin, "at least one scene key in the set");
     ParameterSet set;
-    for (const auto& [k, v] : keys) set.push_back(make_override(k, *v, origin + "." + k, source));
+    for (const auto& [k, v] : keys) {
+      require_finite(*v, line_of(*v), origin + "." + k, source);
+      set.push_back(make_override(k, *v, origin + "." + k, source));
+    }
     check_against_scene(set, base, origin, line_of(table), "this set is not a valid scene", source);
     plan.sets.push_back(std::move(set));
   }
@@ -173,6 +194,7 @@ std::vector<ParameterSet> read_axes(const std::map<std::string, const toml::node
       if (v.is_table()) throw SceneError(source, line_of(*node), origin, "values, not tables");
       auto o = make_override(name, v, origin, source);
       o.line = line_of(*node);
+      require_finite(v, o.line, origin, source);
       if (!seen.insert(canonical_json(v)).second)
         throw SceneError(source, o.line, origin,
                          fmt::format("each value once; {} twice", display_value(v)));

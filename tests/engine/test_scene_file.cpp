@@ -104,6 +104,15 @@ TEST(SceneFile, ImpossibleCombinationsAreRefused) {
             std::string::npos);
 }
 
+TEST(SceneFile, ZeroGrainsIsNamedAtItsLineNotAsAMissingRunSection) {
+  std::string text = good_pile;
+  text.replace(text.find("grains = 7"), 10, "grains = 0");
+  const auto msg = error_of(text);
+  // good_pile starts with a newline: [drop] is on line 11, grains on 12.
+  EXPECT_NE(msg.find("bad.toml:12: key 'drop.grains'"), std::string::npos) << msg;
+  EXPECT_EQ(msg.find("run.until"), std::string::npos) << msg;
+}
+
 TEST(SceneFile, AStepAboveTheStabilityBoundIsRefusedNamingTheBound) {
   const auto msg = error_of(
       std::string(good_pile).replace(std::string(good_pile).find("seed"), 4, "dt = 1e-4\nseed"));

@@ -8,5 +8,6 @@ sandpile_add_test(test_study
     test_run_ids.cpp
     test_derived.cpp
     test_broken_studies.cpp
+    test_non_finite_values.cpp
     test_check.cpp
   LIBS sandpile_study)
