@@ -141,14 +141,15 @@ Result<PlotFiles> write_plot(const PlotSpec& spec, const std::filesystem::path& 
       data += "\n";
     }
     data += "\n\n";
+    const int lc = s.colour > 0 ? s.colour : colour;
     if (band)
       plot_items.push_back(fmt::format(
           "data index {} using 1:3:4 with filledcurves fs transparent solid 0.2 noborder lc {} "
           "notitle",
-          index, colour));
+          index, lc));
     plot_items.push_back(
-        fmt::format("data index {} using 1:2 with lines lw 2 lc {} title {} noenhanced", index,
-                    colour, gnuplot_string(s.title)));
+        fmt::format("data index {} using 1:2 with lines lw 2 lc {} title {} noenhanced", index, lc,
+                    gnuplot_string(s.title)));
     ++index, ++colour;
   }
   if (plot_items.empty())

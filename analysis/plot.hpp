@@ -20,9 +20,10 @@ struct PointSeries {
 };
 
 struct LineSeries {
-  std::string title;
+  std::string title;  // empty: no key entry
   std::vector<double> x, y;
   std::vector<double> y_low, y_high;  // empty: no band; otherwise a shaded band per point
+  int colour = 0;  // gnuplot colour index, so that several series share one; 0: the next in turn
 };
 
 struct PlotSpec {

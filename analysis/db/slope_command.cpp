@@ -123,13 +123,17 @@ PlotSpec slope_plot(const SlopeOptions& o, const SlopeEnsembles& e, const std::s
   spec.y_label = "slope Φ [deg]";
   spec.caption = caption + fmt::format("; bands: set mean ± seed s.e. after the first {:.0f} %",
                                        100 * o.transient);
+  // One colour and one key entry per set, shared by all its runs and its mean: with dozens of
+  // runs a per-run key would cover the plot, and a colour per run would leave most unnamed.
+  const auto set_colour = [](std::size_t set) { return static_cast<int>(set) + 1; };
   for (const auto& r : e.runs) {
     LineSeries line;
-    // One key entry per set: with dozens of runs a per-run key would cover the plot.
-    const bool first =
-        e.sets[r.set].members.front() == static_cast<std::size_t>(&r - e.runs.data());
-    line.title =
-        first ? fmt::format("set {}, L/r = {:g} ({})", r.set, r.run.l_over_r, r.run.model) : "";
+    const auto& members = e.sets[r.set].members;
+    const bool first = members.front() == static_cast<std::size_t>(&r - e.runs.data());
+    line.colour = set_colour(r.set);
+    line.title = first ? fmt::format("set {}, L/r = {:g} ({}), {} run{}", r.set, r.run.l_over_r,
+                                     r.run.model, members.size(), members.size() == 1 ? "" : "s")
+                       : "";
     for (std::size_t d = 0; d < r.drop.size(); ++d)
       if (std::isfinite(r.phi_deg[0][d]))
         line.x.push_back(r.drop[d]), line.y.push_back(r.phi_deg[0][d]);
@@ -142,6 +146,7 @@ PlotSpec slope_plot(const SlopeOptions& o, const SlopeEnsembles& e, const std::s
     if (!std::isfinite(s.mean) || first.stats[0].first_used >= first.drop.size()) continue;
     LineSeries mean;
     mean.title = "";  // the caption says what the bands are
+    mean.colour = set_colour(k);
     mean.x = {first.drop[first.stats[0].first_used], first.drop.back()};
     mean.y = {s.mean, s.mean};
     if (std::isfinite(error))

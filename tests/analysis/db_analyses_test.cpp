@@ -1,6 +1,9 @@
 // The database analyses through the CLI, on a store built here with store::ResultStore: runs
 // with known parameters finished with synthetic drops whose slope follows Φ = 130·S + 5.
 #include <cmath>
+#include <fstream>
+#include <iterator>
+#include <map>
 #include <random>
 #include <string>
 #include <vector>
@@ -118,6 +121,31 @@ TEST_F(DbAnalyses, SlopeSeedErrorMatchesTheHandComputationAndTrendsAreTold) {
   EXPECT_GT(number(db_, analysis("slope", trending + ".ci95[0]")), 0);
   for (const char* ext : {".png", ".svg"})
     EXPECT_GT(std::filesystem::file_size(dir_.path() / (std::string("results-slope") + ext)), 0u);
+}
+
+TEST_F(DbAnalyses, SlopePlotKeyNamesEverySetAndEachRunHasItsSetsColour) {
+  ASSERT_FALSE(run({"slope", db_.string(), "--study", "synthetic"}).threw);
+  std::ifstream file(dir_.path() / "results-slope.gp");
+  const std::string script((std::istreambuf_iterator<char>(file)),
+                           std::istreambuf_iterator<char>());
+  std::map<int, std::vector<std::string>> titles_by_colour;  // lc of "with lines" → its titles
+  std::size_t lines = 0;
+  const std::string tag = "with lines lw 2 lc ";
+  for (auto at = script.find(tag); at != std::string::npos; at = script.find(tag, at + 1)) {
+    ++lines;
+    const int colour = std::stoi(script.substr(at + tag.size()));
+    const auto quote = script.find("title '", at) + 7;
+    const std::string title = script.substr(quote, script.find('\'', quote) - quote);
+    auto& titles = titles_by_colour[colour];
+    if (!title.empty()) titles.push_back(title);
+  }
+  EXPECT_GE(lines, runs_.size());          // every run, and the set means
+  ASSERT_EQ(titles_by_colour.size(), 9u);  // 9 parameter sets, one colour each
+  for (const auto& [colour, titles] : titles_by_colour) {
+    ASSERT_EQ(titles.size(), 1u) << "colour " << colour;
+    EXPECT_EQ(titles[0].rfind(fmt::format("set {}, ", colour - 1), 0), 0u) << titles[0];
+    EXPECT_NE(titles[0].find("3 runs"), std::string::npos) << titles[0];
+  }
 }
 
 TEST_F(DbAnalyses, ShapeRecoversTheSlopeAgainstShapeWithinItsInterval) {
