@@ -8,6 +8,10 @@ endforeach()
 add_library(sandpile_cli STATIC
   cli/trajectory_writer.cpp
   cli/simulate_command.cpp
+  cli/simulate_outputs.cpp
+  cli/drop_progress_line.cpp
+  cli/output_path.cpp
+  cli/summary_json.cpp
   cli/bench_command.cpp
   cli/bench_sleeping.cpp
   cli/bench_scenes.cpp

@@ -27,6 +27,17 @@ struct DropEvent {
   double disk_steps = 0;        // Σ over steps of the disks integrated (all, or the awake ones)
 };
 
+// Where a drop event stands while it integrates, for a progress display. The event's course
+// does not depend on whether anyone watches.
+struct DropProgress {
+  std::int64_t drop = 0;     // 1-based, the event under way
+  double elapsed_s = 0;      // simulated time since the release
+  std::int64_t steps = 0;    // steps of this event so far
+  double max_speed_m_s = 0;  // of the fastest awake disk, against the rest speed
+  bool finished = false;     // the event's last call
+};
+using DropWatcher = std::function<void(const DropProgress&)>;
+
 class Runner {
  public:
   virtual ~Runner() = default;
@@ -43,6 +54,9 @@ class Runner {
   virtual void advance(std::int64_t n) = 0;
   // One drop-and-relax event (SPEC 4). Throws InstabilityError.
   virtual DropEvent drop_one() = 0;
+  // Called within drop_one at every rest check (every drop.check_interval of simulated time)
+  // and once at its end; an empty function watches nothing.
+  virtual void watch_drops(DropWatcher watcher) = 0;
 
   virtual double kinetic_energy() const = 0;  // J, translational + rotational
   // J: elastic energy of overlaps (disks, platform, walls) and springs, plus m g y.

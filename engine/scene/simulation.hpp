@@ -96,7 +96,9 @@ class Simulation final : public Runner {
             static_cast<double>(awake_list() ? awake_list()->size() : world_.disks.size());
       }
       check_energy(budget);
-      if (max_speed() < dp.v_rest_m_s) {
+      const double fastest = max_speed();
+      if (watcher_) watcher_({ev.drop, world_.time_s - t0, steps_ - steps0, fastest, false});
+      if (fastest < dp.v_rest_m_s) {
         if (quiet_since < 0) quiet_since = world_.time_s;
         if (world_.time_s - quiet_since >= dp.settle_window_s) {
           if constexpr (sleeping) {
@@ -141,8 +143,11 @@ class Simulation final : public Runner {
     ev.mass_lost_kg = lost_mass_;
     ev.new_grain = dropped_grain_;
     ev.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+    if (watcher_) watcher_({ev.drop, world_.time_s - t0, ev.steps, max_speed(), true});
     return ev;
   }
+
+  void watch_drops(DropWatcher watcher) override { watcher_ = std::move(watcher); }
 
   double kinetic_energy() const override {
     const auto& d = world_.disks;
@@ -519,6 +524,7 @@ class Simulation final : public Runner {
   std::int64_t lost_grains_ = 0;
   std::int32_t dropped_grain_ = -1;  // index of the grain of the current drop event
   double lost_mass_ = 0;
+  DropWatcher watcher_;  // a progress display, if any; called once per rest check
 };
 
 }  // namespace sandpile

@@ -11,6 +11,7 @@
 #include "sweep/cli/bench_sleeping.hpp"
 #include "sweep/cli/commands.hpp"
 #include "sweep/cli/lammps_peer.hpp"
+#include "sweep/cli/number_checks.hpp"
 
 namespace sandpile::cli {
 
@@ -81,14 +82,16 @@ void print(const std::vector<BenchRow>& rows, const BenchOptions& o) {
     fmt::print("[\n");
     for (std::size_t k = 0; k < rows.size(); ++k) {
       const auto& r = rows[k];
+      // No LAMMPS figure (no --lammps, or not this scene) is null, not a rate of 0.
+      const bool peer = r.lammps_disk_steps_per_s > 0;
       fmt::print(
           "  {{\"scene\": \"{}\", \"disks\": {}, \"phase\": \"{}\", \"steps\": {}, \"seconds\": "
           "{:.4f}, "
-          "\"disk_steps_per_s\": {:.4e}, \"lammps_disk_steps_per_s\": {:.4e}, \"ratio\": "
-          "{:.3f}, \"bytes_per_disk\": {:.0f}}}{}\n",
+          "\"disk_steps_per_s\": {:.4e}, \"lammps_disk_steps_per_s\": {}, \"ratio\": "
+          "{}, \"bytes_per_disk\": {:.0f}}}{}\n",
           r.scene, r.disks, r.phase, r.steps, r.seconds, r.disk_steps_per_s,
-          r.lammps_disk_steps_per_s,
-          r.lammps_disk_steps_per_s > 0 ? r.disk_steps_per_s / r.lammps_disk_steps_per_s : 0.0,
+          peer ? fmt::format("{:.4e}", r.lammps_disk_steps_per_s) : "null",
+          peer ? fmt::format("{:.3f}", r.disk_steps_per_s / r.lammps_disk_steps_per_s) : "null",
           r.bytes_per_disk, k + 1 < rows.size() ? "," : "");
     }
     fmt::print("]\n");
@@ -114,13 +117,13 @@ void print(const std::vector<BenchRow>& rows, const BenchOptions& o) {
 void register_bench_command(CLI::App& app) {
   auto o = std::make_shared<BenchOptions>();
   auto* cmd = app.add_subcommand("bench", "Disk-steps per second on the fixed benchmark scenes");
-  cmd->add_option("--disks", o->disks, "Disk counts of the box scene")->check(CLI::PositiveNumber);
+  cmd->add_option("--disks", o->disks, "Disk counts of the box scene")->check(integer_at_least(1));
   cmd->add_option("--steps", o->steps, "Steps of run 1 (release, fall, settle)")
-      ->check(CLI::PositiveNumber);
+      ->check(integer_at_least(1));
   cmd->add_option("--steps2", o->steps2, "Steps of run 2 (settled bed); 0 skips it")
-      ->check(CLI::NonNegativeNumber);
+      ->check(integer_at_least(0));
   cmd->add_option("--heap-grains", o->heap_grains, "Grains of the composite heap scene")
-      ->check(CLI::PositiveNumber);
+      ->check(integer_at_least(1));
   cmd->add_option("--integrator", o->integrator,
                   "gear3..gear6 or verlet (LAMMPS uses velocity Verlet)");
   cmd->add_option(
@@ -133,7 +136,7 @@ void register_bench_command(CLI::App& app) {
                       "Instead: grow a composite heap of N grains with sleeping, then compare "
                       "further drops from it with sleeping and with every grain awake: their "
                       "cost, Φ and avalanche sizes")
-          ->check(CLI::PositiveNumber);
+          ->check(integer_at_least(1));
   auto* from = cmd->add_option("--sleeping-from", o->sleeping.from_db,
                                "Instead of growing --sleeping's heap, take it from this store: "
                                "the checkpoint of the run --run, which has not ended, with that "
@@ -146,7 +149,7 @@ void register_bench_command(CLI::App& app) {
   // This and the two below need --sleeping or --sleeping-from; CLI11's needs() knows only "and".
   auto* compare_drops =
       cmd->add_option("--compare-drops", o->sleeping.compare_drops, "Drops compared after the heap")
-          ->check(CLI::PositiveNumber);
+          ->check(integer_at_least(1));
   cmd->add_option("--seed", o->sleeping.seed, "Seed of --sleeping's heap")->needs(sleeping);
   cmd->add_option("--scene", o->sleeping.scene_file,
                   "Scene file of --sleeping's heap instead of the built-in one (composite, "
@@ -166,7 +169,7 @@ void register_bench_command(CLI::App& app) {
   cmd->add_option("--hold", o->sleeping.hold_s,
                   "With --paired: before each drop, also leave the heap this many seconds "
                   "without a new grain, awake and with sleeping, and count the grains it displaces")
-      ->check(CLI::PositiveNumber)
+      ->check(positive_number())
       ->needs(paired);
   cmd->callback([o, sleeping, from, compare_drops, paired, compare_sleep] {
     const bool heap = sleeping->count() > 0 || from->count() > 0;

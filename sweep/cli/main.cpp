@@ -17,6 +17,8 @@ int main(int argc, char** argv) {
       "1994)"};
   app.set_version_flag("--version", SANDPILE_VERSION);
   app.require_subcommand(1);
+  // Every option's default in --help; subcommands inherit this from the app.
+  app.option_defaults()->always_capture_default();
   sandpile::cli::register_simulate_command(app);
   sandpile::cli::register_bench_command(app);
   sandpile::cli::register_check_command(app);

@@ -9,6 +9,8 @@
 #include <string>
 
 #include "sweep/cli/commands.hpp"
+#include "sweep/cli/output_path.hpp"
+#include "sweep/cli/summary_json.hpp"
 #include "sweep/scheduler/scheduler.hpp"
 #include "sweep/study/study.hpp"
 
@@ -26,10 +28,12 @@ struct RunOptions {
   std::int64_t checkpoint_every = -1;  // -1: the study's
   bool quiet = false;
   int progress_every_s = 10;
+  bool json = false;  // the summary as one JSON object on stdout
 };
 
 void run(const RunOptions& o) {
   const sweep::Study study = sweep::load_study(o.study);
+  make_parent_folders(o.db);
   scheduler::SchedulerOptions options;
   options.db = o.db;
   options.threads = o.threads;
@@ -44,6 +48,7 @@ void run(const RunOptions& o) {
   const scheduler::SweepSummary summary =
       o.mpi ? scheduler::run_sweep_mpi(study, options) : scheduler::run_sweep(study, options);
   if (summary.mpi_worker) return;
+  if (o.json) fmt::print("{}\n", sweep_summary_json(summary, study.name, o.db));
   if (!o.quiet) fmt::print(stderr, "sandpile run: {}\n", scheduler::summary_text(summary));
   if (summary.stop_signal != 0) {
     fmt::print(stderr, "sandpile run: stopped by signal {}; run the same command to resume\n",
@@ -68,7 +73,8 @@ void register_run_command(CLI::App& app) {
       "Run (or resume) every run of a study not yet done, storing the results in a database. "
       "Exit status 0: all done; 3: some runs failed; 128+N: stopped by signal N");
   cmd->add_option("study", o->study, "Study file (TOML)")->required();
-  cmd->add_option("--db", o->db, "Result store (SQLite), created when missing")->required();
+  cmd->add_option("--db", o->db, "Result store (SQLite), created when missing (and its folder)")
+      ->required();
   cmd->add_option("--threads", o->threads, "Worker threads (default: all cores)")
       ->check(CLI::Range(1, 4096));
   cmd->add_flag("--retry-failed", o->retry_failed, "Run failed runs again, from scratch");
@@ -84,6 +90,8 @@ void register_run_command(CLI::App& app) {
   cmd->add_option("--progress-every", o->progress_every_s,
                   "Seconds between progress lines when stderr is not a terminal")
       ->check(CLI::Range(1, 86400));
+  cmd->add_flag("--json", o->json,
+                "Also the summary as one JSON object on stdout (counts before and after)");
   cmd->callback([o] { run(*o); });
 }
 

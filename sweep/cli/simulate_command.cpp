@@ -8,90 +8,17 @@
 
 #include "engine/measure/drop_csv.hpp"
 #include "engine/measure/drop_measurement.hpp"
-#include "engine/measure/slope_lines.hpp"
-#include "engine/render/pile_picture.hpp"
-#include "engine/render/vtk_writer.hpp"
 #include "engine/scene/scene_file.hpp"
 #include "sweep/cli/commands.hpp"
+#include "sweep/cli/drop_progress_line.hpp"
+#include "sweep/cli/number_checks.hpp"
+#include "sweep/cli/simulate_outputs.hpp"
 #include "sweep/cli/trajectory_writer.hpp"
+#include "sweep/scheduler/terminal.hpp"
 
 namespace sandpile::cli {
 
 namespace {
-
-struct SimulateOptions {
-  std::string scene;
-  std::string trajectory;
-  std::int64_t every = 100;
-  std::string output;
-  std::int64_t grains = -1;
-  bool quiet = false;
-  std::string snapshot;             // picture of the final pile (.png or .svg)
-  std::int64_t snapshot_every = 0;  // also one picture every K drops
-  std::string vtk;                  // VTK series prefix: PREFIX_dK.vtp and PREFIX.pvd
-  std::string colour = "grain";
-  int width = 1200;
-};
-
-// Pictures and VTK files at chosen drop counts.
-class SnapshotWriter {
- public:
-  explicit SnapshotWriter(const SimulateOptions& o) : o_(o) {}
-
-  void write(const Runner& runner, const DropMeasurement* measure, bool final_state) {
-    if (o_.snapshot.empty() && o_.vtk.empty()) return;
-    auto snap = runner.snapshot();
-    if (measure) add_slope_lines(snap, measure->last_profile(), measure->last_slope());
-    const bool series =
-        o_.snapshot_every > 0 && snap.drop % o_.snapshot_every == 0 && snap.drop > 0;
-    if (!o_.snapshot.empty() && (final_state || series) && !snap.x_m.empty()) {
-      render::PictureOptions opts;
-      opts.width_px = o_.width;
-      opts.colour =
-          o_.colour == "speed" ? render::ColourMode::by_speed : render::ColourMode::by_grain;
-      const auto file = final_state ? o_.snapshot : numbered(o_.snapshot, snap.drop);
-      if (auto err = render::write_pile_picture(snap, file, opts))
-        throw std::runtime_error(err->message);
-    }
-    if (!o_.vtk.empty() && (final_state || series)) {
-      const auto file = fmt::format("{}_d{:06}.vtp", o_.vtk, snap.drop);
-      if (auto err = render::write_vtp(snap, file)) throw std::runtime_error(err->message);
-      if (series_.empty() || series_.back().file != file)
-        series_.push_back({static_cast<double>(snap.drop), file});
-      if (auto err = render::write_pvd(series_, o_.vtk + ".pvd"))
-        throw std::runtime_error(err->message);
-    }
-  }
-
- private:
-  // pile.png → pile_d000100.png
-  static std::string numbered(const std::string& path, std::int64_t drop) {
-    const auto dot = path.rfind('.');
-    return fmt::format("{}_d{:06}{}", path.substr(0, dot), drop,
-                       dot == std::string::npos ? "" : path.substr(dot));
-  }
-  const SimulateOptions& o_;
-  std::vector<render::VtkSeriesEntry> series_;
-};
-
-struct File {
-  std::FILE* f = nullptr;
-  bool owned = false;
-  explicit File(const std::string& path) {
-    if (path.empty() || path == "-") {
-      f = stdout;
-      return;
-    }
-    f = std::fopen(path.c_str(), "w");
-    if (!f) throw std::runtime_error(fmt::format("cannot write '{}'", path));
-    owned = true;
-  }
-  ~File() {
-    if (owned) std::fclose(f);
-  }
-  File(const File&) = delete;
-  File& operator=(const File&) = delete;
-};
 
 void run_explicit(Runner& runner, const SimulateOptions& o) {
   const double until = *runner.config().run_until_s;
@@ -143,25 +70,37 @@ void register_simulate_command(CLI::App& app) {
   auto opts = std::make_shared<SimulateOptions>();
   auto* cmd = app.add_subcommand("simulate", "Run one scene file without a database");
   cmd->add_option("scene", opts->scene, "Scene file (TOML)")->required();
-  cmd->add_option("--trajectory", opts->trajectory, "Explicit bodies: write a trajectory CSV here");
+  auto* trajectory = cmd->add_option("--trajectory", opts->trajectory,
+                                     "Explicit bodies: write a trajectory CSV here");
   cmd->add_option("--every", opts->every, "Steps between trajectory samples")
-      ->check(CLI::PositiveNumber);
-  cmd->add_option("--output,-o", opts->output, "Drop-and-relax: per-drop CSV (default stdout)");
-  cmd->add_option("--grains", opts->grains, "Override [drop] grains")
-      ->check(CLI::NonNegativeNumber);
+      ->check(integer_at_least(1))
+      ->needs(trajectory);
+  cmd->add_option("--output,-o", opts->output,
+                  "Drop-and-relax: per-drop CSV (default stdout); missing folders are made");
+  cmd->add_option("--grains", opts->grains, "Override [drop] grains")->check(integer_at_least(1));
   cmd->add_flag("--quiet,-q", opts->quiet, "No progress on stderr");
-  cmd->add_option("--snapshot", opts->snapshot, "Picture of the final pile (.png or .svg)");
+  auto* snapshot =
+      cmd->add_option("--snapshot", opts->snapshot, "Picture of the final pile (.png or .svg)");
   cmd->add_option("--snapshot-every", opts->snapshot_every,
-                  "Also a picture every K drops (FILE_dK.png)")
-      ->check(CLI::NonNegativeNumber);
+                  "Also a picture (FILE_dK.png), VTK file and dump frame every K drops")
+      ->check(integer_at_least(0));
   cmd->add_option("--vtk", opts->vtk, "VTK series: PREFIX_dK.vtp files and PREFIX.pvd (ParaView)");
+  cmd->add_option("--dump", opts->dump,
+                  "Particle dump, every frame in this one file: LAMMPS text (.dump, .lammpstrj) "
+                  "or extended XYZ (.xyz, .extxyz), for OVITO");
   cmd->add_option("--colour", opts->colour, "Colour disks by grain or by speed")
-      ->check(CLI::IsMember({"grain", "speed"}));
-  cmd->add_option("--width", opts->width, "Picture width in pixels")->check(CLI::Range(200, 20000));
+      ->check(CLI::IsMember({"grain", "speed"}))
+      ->needs(snapshot);
+  cmd->add_option("--width", opts->width, "Picture width in pixels")
+      ->check(CLI::Range(200, 20000))
+      ->needs(snapshot);
   cmd->callback([opts] {
     auto config = parse_scene_file(opts->scene);
-    if (opts->grains >= 0) config.drop.grains = opts->grains;
+    check_simulate_outputs(config, *opts);
+    if (opts->grains) config.drop.grains = *opts->grains;
     auto runner = make_runner(config);
+    if (config.drops() && !opts->quiet && stderr_takes_escape_codes())
+      runner->watch_drops(DropProgressLine(config, stderr));
     if (config.drops())
       run_drops(*runner, *opts);
     else

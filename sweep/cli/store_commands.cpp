@@ -9,13 +9,19 @@
 #include <iostream>
 #include <memory>
 #include <optional>
+#include <sstream>
 #include <string>
 #include <vector>
 
+#include "engine/render/particle_dump.hpp"
 #include "engine/render/pile_picture.hpp"
 #include "sweep/cli/commands.hpp"
 #include "sweep/cli/drops_so_far.hpp"
+#include "sweep/cli/number_checks.hpp"
+#include "sweep/cli/output_path.hpp"
 #include "sweep/cli/resolve_run.hpp"
+#include "sweep/cli/summary_json.hpp"
+#include "sweep/store/json_string.hpp"
 #include "sweep/store/merge.hpp"
 #include "sweep/store/query.hpp"
 #include "sweep/store/schema.hpp"
@@ -32,30 +38,52 @@ store::OutputFormat output_format(bool csv, bool json) {
                 : store::OutputFormat::table;
 }
 
-void print_query(store::SqliteDb& db, std::string_view sql) {
-  store::write_result(store::run_query(db, sql), store::OutputFormat::table, std::cout);
+// The whole store at a glance: progress per study, then the runs that need attention.
+struct StoreStatus {
+  store::QueryResult studies, failed, running;
+};
+
+StoreStatus read_status(store::SqliteDb& db) {
+  return {store::run_query(db, "SELECT * FROM study_progress ORDER BY study"),
+          store::run_query(db,
+                           "SELECT id AS run_id, study, attempts, error FROM runs WHERE status = "
+                           "'failed' ORDER BY study, id"),
+          store::run_query(
+              db,
+              "SELECT id AS run_id, study, lease_owner, datetime(lease_expires, 'unixepoch') AS "
+              "lease_expires_utc, (SELECT \"drop\" FROM checkpoints c WHERE c.run_id = runs.id) "
+              "AS checkpoint_drop FROM runs WHERE status = 'running' ORDER BY study, id")};
+}
+
+std::string json_rows(const store::QueryResult& result) {
+  std::ostringstream text;
+  store::write_result(result, store::OutputFormat::json, text);
+  std::string rows = text.str();
+  while (!rows.empty() && rows.back() == '\n') rows.pop_back();
+  return rows;
+}
+
+// {"store": path, "studies": [study_progress rows], "failed_runs": [...], "running_runs": [...]}
+void status_json(const std::string& path) {
+  store::SqliteDb db = store::open_store_read_only(path);
+  const StoreStatus s = read_status(db);
+  fmt::print("{{\"store\": {},\n\"studies\": {},\n\"failed_runs\": {},\n\"running_runs\": {}}}\n",
+             store::json_string(path), json_rows(s.studies), json_rows(s.failed),
+             json_rows(s.running));
 }
 
 void status(const std::string& path) {
   store::SqliteDb db = store::open_store_read_only(path);
+  const StoreStatus s = read_status(db);
   fmt::print("{}\n", path);
-  print_query(db, "SELECT * FROM study_progress ORDER BY study");
-  const store::QueryResult failed = store::run_query(
-      db,
-      "SELECT id AS run_id, study, attempts, error FROM runs WHERE status = 'failed' "
-      "ORDER BY study, id");
-  if (!failed.rows.empty()) {
+  store::write_result(s.studies, store::OutputFormat::table, std::cout);
+  if (!s.failed.rows.empty()) {
     fmt::print("\nfailed runs (--retry-failed runs them again):\n");
-    store::write_result(failed, store::OutputFormat::table, std::cout);
+    store::write_result(s.failed, store::OutputFormat::table, std::cout);
   }
-  const store::QueryResult running = store::run_query(
-      db,
-      "SELECT id AS run_id, study, lease_owner, datetime(lease_expires, 'unixepoch') AS "
-      "lease_expires_utc, (SELECT \"drop\" FROM checkpoints c WHERE c.run_id = runs.id) "
-      "AS checkpoint_drop FROM runs WHERE status = 'running' ORDER BY study, id");
-  if (!running.rows.empty()) {
+  if (!s.running.rows.empty()) {
     fmt::print("\nrunning runs (a lease not renewed by its expiry is taken over):\n");
-    store::write_result(running, store::OutputFormat::table, std::cout);
+    store::write_result(s.running, store::OutputFormat::table, std::cout);
   }
 }
 
@@ -75,6 +103,7 @@ void export_command(const std::string& path, const std::string& table, const std
     store::export_table(db, table, std::cout);
     return;
   }
+  make_parent_folders(out);
   // Written beside the target and renamed, so a failed export leaves no half file behind.
   const std::filesystem::path target(out);
   const std::filesystem::path partial = target.string() + ".partial";
@@ -93,9 +122,14 @@ void export_command(const std::string& path, const std::string& table, const std
   std::filesystem::rename(partial, target);
 }
 
-void merge(const std::string& out, const std::vector<std::string>& shards) {
+void merge(const std::string& out, const std::vector<std::string>& shards, bool json) {
   const std::vector<std::filesystem::path> paths(shards.begin(), shards.end());
+  make_parent_folders(out);
   const store::MergeStats stats = store::merge_shards(out, paths);
+  if (json) {
+    fmt::print("{}\n", merge_stats_json(stats, out));
+    return;
+  }
   fmt::print("merged {} shard(s) into {}: {} run(s) added, {} newly done, {} newly failed\n",
              stats.shards, out, stats.runs_added, stats.runs_finished, stats.runs_failed);
 }
@@ -148,12 +182,20 @@ void snapshot(const SnapshotOptions& o) {
     throw std::runtime_error(fmt::format("{}: run {} has no snapshot at drop {}; stored: {}", o.db,
                                          run, *o.drop, listing));
   }
-  if (o.output.empty()) throw std::runtime_error("snapshot: -o FILE (.png or .svg) is required");
+  if (o.output.empty())
+    throw std::runtime_error("snapshot: -o FILE (.png, .svg, .dump or .xyz) is required");
   store::Statement select =
       db.prepare("SELECT state FROM snapshots WHERE run_id = ?1 AND \"drop\" = ?2");
   select.bind_all(std::string_view(run), *o.drop);
   select.step();
   const PileSnapshot pile = store::decode_snapshot(select.column_blob(0));
+  make_parent_folders(o.output);
+  if (render::dump_format_of(o.output)) {
+    if (const auto error = render::write_dump_frame(pile, o.output, false))
+      throw std::runtime_error(error->message);
+    fmt::print(stderr, "wrote {} (run {}, drop {})\n", o.output, run, *o.drop);
+    return;
+  }
   render::PictureOptions picture;
   picture.width_px = o.width_px;
   picture.colour =
@@ -174,12 +216,25 @@ void register_store_commands(CLI::App& app) {
       ->required()
       ->check(CLI::ExistingFile);
   auto* status_run =
-      status_cmd->add_option("--run", st->run,
-                             "Run id or unique prefix: its drops so far, from the stored rows or, "
-                             "while it runs or after an interruption, from its latest checkpoint");
-  auto* status_csv = status_cmd->add_flag("--csv", st->csv, "CSV")->needs(status_run);
-  status_cmd->add_flag("--json", st->json, "JSON")->needs(status_run)->excludes(status_csv);
-  status_cmd->callback([st] { st->run.empty() ? status(st->db) : run_status(*st); });
+      status_cmd
+          ->add_option("--run", st->run,
+                       "Run id or unique prefix: its drops so far, from the stored rows or, "
+                       "while it runs or after an interruption, from its latest checkpoint")
+          ->check(non_empty("a run id or a unique prefix of one"));
+  auto* status_csv = status_cmd->add_flag("--csv", st->csv, "With --run: CSV")->needs(status_run);
+  status_cmd
+      ->add_flag("--json", st->json,
+                 "JSON: with --run its drops; without, the whole store (studies, failed and "
+                 "running runs)")
+      ->excludes(status_csv);
+  status_cmd->callback([st, status_run] {
+    if (status_run->count() > 0)
+      run_status(*st);
+    else if (st->json)
+      status_json(st->db);
+    else
+      status(st->db);
+  });
 
   auto q = std::make_shared<QueryOptions>();
   auto* query_cmd = app.add_subcommand("query", "Run one read-only SQL statement on a store");
@@ -196,24 +251,31 @@ void register_store_commands(CLI::App& app) {
       ->required()
       ->check(CLI::ExistingFile);
   export_cmd->add_option("table", (*e)[1], "Table or view, e.g. drops, run_summary")->required();
-  export_cmd->add_option("-o,--output", (*e)[2], "CSV file (default stdout)");
+  export_cmd->add_option("-o,--output", (*e)[2],
+                         "CSV file (default stdout); missing folders are made");
   export_cmd->callback([e] { export_command((*e)[0], (*e)[1], (*e)[2]); });
 
   auto out = std::make_shared<std::string>();
   auto shards = std::make_shared<std::vector<std::string>>();
+  auto merge_json = std::make_shared<bool>(false);
   auto* merge_cmd = app.add_subcommand(
       "merge", "Fold shard stores into one (idempotent: merging a shard again changes nothing)");
   merge_cmd->add_option("output", *out, "Merged store, created when missing")->required();
   merge_cmd->add_option("shards", *shards, "Shard stores")->required()->check(CLI::ExistingFile);
-  merge_cmd->callback([out, shards] { merge(*out, *shards); });
+  merge_cmd->add_flag("--json", *merge_json, "The counts as one JSON object on stdout");
+  merge_cmd->callback([out, shards, merge_json] { merge(*out, *shards, *merge_json); });
 
   auto s = std::make_shared<SnapshotOptions>();
   auto* snap_cmd = app.add_subcommand(
       "snapshot", "Draw a stored pile snapshot as PNG or SVG; without --drop, list the drops");
   snap_cmd->add_option("db", s->db, "Result store (SQLite)")->required()->check(CLI::ExistingFile);
-  snap_cmd->add_option("--run", s->run, "Run id, or a unique prefix of it")->required();
+  snap_cmd->add_option("--run", s->run, "Run id, or a unique prefix of it")
+      ->required()
+      ->check(non_empty("a run id or a unique prefix of one"));
   snap_cmd->add_option("--drop", s->drop, "Drop count of the snapshot");
-  snap_cmd->add_option("-o,--output", s->output, "Picture file (.png or .svg)");
+  snap_cmd->add_option("-o,--output", s->output,
+                       "Picture (.png, .svg) or particle dump (.dump, .lammpstrj: LAMMPS text; "
+                       ".xyz, .extxyz: extended XYZ)");
   snap_cmd->add_option("--colour", s->colour, "Disk colours: grain or speed")
       ->check(CLI::IsMember({"grain", "speed"}));
   snap_cmd->add_option("--width", s->width_px, "Picture width in pixels")

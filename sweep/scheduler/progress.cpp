@@ -8,6 +8,8 @@
 #include <cmath>
 #include <cstdio>
 
+#include "sweep/scheduler/terminal.hpp"
+
 namespace sandpile::scheduler {
 
 Progress::Progress(const ProgressCounts& initial)
@@ -72,7 +74,7 @@ ProgressDisplay::ProgressDisplay(const Progress& progress, bool quiet,
                                  std::chrono::seconds plain_interval)
     : progress_(progress),
       quiet_(quiet),
-      terminal_(::isatty(STDERR_FILENO) == 1),
+      terminal_(stderr_takes_escape_codes()),
       interval_(terminal_ ? std::chrono::milliseconds(250)
                           : std::chrono::duration_cast<std::chrono::milliseconds>(plain_interval)),
       started_(std::chrono::steady_clock::now()) {

@@ -1,5 +1,21 @@
-# The command line, run as a process: what the benchmarks report.
+# The command line, run as a process: what the benchmarks report, what simulate and the store
+# commands write, and the progress line of simulate.
 sandpile_add_test(test_cli
   SOURCES
-    test_bench_sleeping.cpp)
+    test_bench_sleeping.cpp
+    test_simulate_outputs.cpp
+    test_store_outputs.cpp
+    test_terminal_output.cpp
+  LIBS sandpile_cli
+  LABELS sweep)
 add_dependencies(test_cli sandpile)
+# README's Python snippet, run on real outputs with the standard library (.ci/packages.txt
+# installs python3).
+find_package(Python3 COMPONENTS Interpreter)
+if(Python3_Interpreter_FOUND)
+  add_test(NAME ReadmePythonSnippet.ReadsTheCsvAndTheStoreWithoutOptions
+           COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/readme_python_snippet.py
+                   $<TARGET_FILE:sandpile> ${PROJECT_SOURCE_DIR}/README.md ${PROJECT_SOURCE_DIR})
+  set_tests_properties(ReadmePythonSnippet.ReadsTheCsvAndTheStoreWithoutOptions
+                       PROPERTIES LABELS sweep)
+endif()

@@ -1,0 +1,47 @@
+// Range checks for numeric options whose error says the bound the user can act on: CLI11's
+// PositiveNumber and NonNegativeNumber print DBL_MAX in 300 digits as the upper end.
+#pragma once
+
+#include <fmt/format.h>
+
+#include <CLI/CLI.hpp>
+#include <cmath>
+#include <cstdint>
+#include <string>
+
+namespace sandpile::cli {
+
+// An integer ≥ lo: "--grains: an integer ≥ 1, got -3".
+inline CLI::Validator integer_at_least(std::int64_t lo) {
+  return CLI::Validator(
+      [lo](std::string& text) -> std::string {
+        std::int64_t value = 0;
+        if (!CLI::detail::lexical_cast(text, value) || value < lo)
+          return fmt::format("an integer ≥ {}, got {}", lo, text);
+        return {};
+      },
+      fmt::format("INT>={}", lo));
+}
+
+// A finite number > 0.
+inline CLI::Validator positive_number() {
+  return CLI::Validator(
+      [](std::string& text) -> std::string {
+        double value = 0;
+        if (!CLI::detail::lexical_cast(text, value) || !std::isfinite(value) || value <= 0)
+          return fmt::format("a number > 0, got {}", text);
+        return {};
+      },
+      "NUMBER>0");
+}
+
+// Text that must not be empty (an id, a prefix, a name).
+inline CLI::Validator non_empty(const std::string& what) {
+  return CLI::Validator(
+      [what](std::string& text) -> std::string {
+        return text.empty() ? fmt::format("{}, not an empty string", what) : std::string();
+      },
+      "");
+}
+
+}  // namespace sandpile::cli
