@@ -32,7 +32,9 @@ struct DropAndRelax {
         ev.disk_steps += static_cast<double>(s.moving_disks().size());
       }
       s.check_energy(budget);
-      if (max_speed(s) < dp.v_rest_m_s) {
+      const double fastest = max_speed(s);
+      if (s.watcher_) s.watcher_({ev.drop, s.world_.time_s - t0, s.steps_ - steps0, fastest, false});
+      if (fastest < dp.v_rest_m_s) {
         if (quiet_since < 0) quiet_since = s.world_.time_s;
         if (s.world_.time_s - quiet_since >= dp.settle_window_s) {
           if (settle_refused(s)) {
@@ -53,6 +55,7 @@ struct DropAndRelax {
     ev.mass_lost_kg = s.loss_.mass_kg;
     ev.new_grain = s.loss_.dropped_grain;
     ev.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+    if (s.watcher_) s.watcher_({ev.drop, s.world_.time_s - t0, ev.steps, max_speed(s), true});
     return ev;
   }
 

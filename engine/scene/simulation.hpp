@@ -78,6 +78,7 @@ class Simulation final : public Runner {
   }
 
   DropEvent drop_one() override { return DropAndRelax::run(*this, config_.drop); }
+  void watch_drops(DropWatcher watcher) override { watcher_ = std::move(watcher); }
 
   double kinetic_energy() const override {
     const auto& d = world_.disks;
@@ -243,6 +244,7 @@ class Simulation final : public Runner {
   std::int64_t steps_ = 0;
   std::int64_t drops_ = 0;
   GrainLoss loss_;
+  DropWatcher watcher_;  // a progress display, if any; called once per rest check
 };
 
 }  // namespace sandpile

@@ -20,6 +20,8 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", SANDPILE_VERSION);
   app.require_subcommand(1);
   app.footer(sandpile::cli::exit_code::help_text);
+  // Every option's default in --help; subcommands inherit this from the app.
+  app.option_defaults()->always_capture_default();
   sandpile::cli::register_simulate_command(app);
   sandpile::cli::register_bench_command(app);
   sandpile::cli::register_check_command(app);

@@ -15,6 +15,8 @@
 #include "sweep/cli/cost_rate.hpp"
 #include "sweep/cli/exit_codes.hpp"
 #include "sweep/scheduler/progress.hpp"
+#include "sweep/cli/output_path.hpp"
+#include "sweep/cli/summary_json.hpp"
 #include "sweep/scheduler/scheduler.hpp"
 #include "sweep/study/study.hpp"
 #include "sweep/study/study_check.hpp"
@@ -34,6 +36,7 @@ struct RunOptions {
   bool quiet = false;
   bool force = false;
   int progress_every_s = 10;
+  bool json = false;  // the summary as one JSON object on stdout
 };
 
 // The runs this command would start (not done; failed ones only with --retry-failed), their
@@ -97,9 +100,11 @@ void run(const RunOptions& o) {
   }
   // Under MPI every rank gets here and reads the store read-only, so all refuse alike.
   weigh_cost(study, estimate, o, options.shard);
+  make_parent_folders(o.db);  // only once the study may run: a refused one leaves no trace
   const scheduler::SweepSummary summary =
       o.mpi ? scheduler::run_sweep_mpi(study, options) : scheduler::run_sweep(study, options);
   if (summary.mpi_worker) return;
+  if (o.json) fmt::print("{}\n", sweep_summary_json(summary, study.name, o.db));
   if (!o.quiet) fmt::print(stderr, "sandpile run: {}\n", scheduler::summary_text(summary));
   if (summary.stop_signal != 0) {
     fmt::print(stderr, "sandpile run: stopped by signal {}; run the same command to resume\n",
@@ -134,7 +139,8 @@ void register_run_command(CLI::App& app) {
       "store; 2: usage; 3: some runs failed; 4: some still pending or running elsewhere; 5: "
       "cost over a week of one core without --force; 128+N: stopped by signal N");
   cmd->add_option("study", o->study, "Study file (TOML)")->required();
-  cmd->add_option("--db", o->db, "Result store (SQLite), created when missing")->required();
+  cmd->add_option("--db", o->db, "Result store (SQLite), created when missing (and its folder)")
+      ->required();
   cmd->add_option("--threads", o->threads, "Worker threads (default: all cores)")
       ->check(CLI::Range(1, 4096));
   cmd->add_flag("--retry-failed", o->retry_failed, "Run failed runs again, from scratch");
@@ -152,6 +158,8 @@ void register_run_command(CLI::App& app) {
   cmd->add_option("--progress-every", o->progress_every_s,
                   "Seconds between progress lines when stderr is not a terminal")
       ->check(CLI::Range(1, 86400));
+  cmd->add_flag("--json", o->json,
+                "Also the summary as one JSON object on stdout (counts before and after)");
   cmd->callback([o] { run(*o); });
 }
 
