@@ -14,13 +14,18 @@ add_library(sandpile_cli STATIC
   cli/lammps_peer.cpp
   cli/resolve_run.cpp
   cli/stored_heap.cpp
+  cli/shard_progress.cpp
+  cli/slurm_client.cpp
+  cli/slurm_layout.cpp
+  cli/slurm_scripts.cpp
+  cli/submission_log.cpp
 )
 target_include_directories(sandpile_cli PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(sandpile_cli PUBLIC sandpile_engine sandpile_render CLI11::CLI11 fmt::fmt
   PRIVATE sandpile_study sandpile_scheduler sandpile_store sandpile_warnings)
 
 add_executable(sandpile cli/main.cpp cli/check_command.cpp cli/run_command.cpp cli/store_commands.cpp
-  cli/drops_so_far.cpp)
+  cli/drops_so_far.cpp cli/submit_command.cpp)
 target_link_libraries(sandpile PRIVATE sandpile_cli sandpile_study sandpile_scheduler sandpile_warnings)
 if(TARGET sandpile_analysis)
   target_link_libraries(sandpile PRIVATE sandpile_analysis)

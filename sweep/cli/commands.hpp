@@ -11,5 +11,6 @@ void register_bench_command(CLI::App& app);
 void register_check_command(CLI::App& app);
 void register_run_command(CLI::App& app);
 void register_store_commands(CLI::App& app);  // status, query, export, merge, snapshot
+void register_submit_command(CLI::App& app);  // Slurm job arrays
 
 }  // namespace sandpile::cli

@@ -22,6 +22,7 @@ int main(int argc, char** argv) {
   sandpile::cli::register_check_command(app);
   sandpile::cli::register_run_command(app);
   sandpile::cli::register_store_commands(app);
+  sandpile::cli::register_submit_command(app);
   sandpile::reproduce::register_reproduce_command(app);
 #ifdef SANDPILE_HAVE_ANALYSIS_DB
   sandpile::analysis::db::register_analyze_with_database(app);

@@ -16,6 +16,7 @@
 #include "sweep/cli/commands.hpp"
 #include "sweep/cli/drops_so_far.hpp"
 #include "sweep/cli/resolve_run.hpp"
+#include "sweep/cli/shard_progress.hpp"
 #include "sweep/store/merge.hpp"
 #include "sweep/store/query.hpp"
 #include "sweep/store/schema.hpp"
@@ -57,6 +58,7 @@ void status(const std::string& path) {
     fmt::print("\nrunning runs (a lease not renewed by its expiry is taken over):\n");
     store::write_result(running, store::OutputFormat::table, std::cout);
   }
+  print_shard_status(path, std::cout);
 }
 
 struct QueryOptions {

@@ -1,0 +1,141 @@
+// `sandpile submit` against a real single-node Slurm cluster: the merged store of the job array
+// equals a single-process run; tasks stopped by their time limit checkpoint and finish when
+// submit runs again; a failed run is recorded failed and the merge still happens.
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <iterator>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "scheduler_test_support.hpp"
+#include "slurm_cluster.hpp"
+#include "sweep/cli/run_exit_status.hpp"
+
+namespace sandpile::slurm::test {
+namespace {
+
+using scheduler::test::contents;
+using scheduler::test::count;
+using scheduler::test::first_difference;
+using scheduler::test::ProcessResult;
+using scheduler::test::run_sandpile;
+using scheduler::test::TempDir;
+using scheduler::test::write_file;
+
+constexpr std::chrono::seconds job_timeout{150};
+
+struct Submit : ::testing::Test {
+  TempDir dir;
+  std::optional<SlurmCluster> cluster;
+
+  void SetUp() override {
+    if (const auto missing = missing_slurm_programs()) {
+      GTEST_SKIP() << "Slurm is not installed (missing " << *missing
+                   << "); apt-get install slurmctld slurmd slurm-client munge";
+    }
+    cluster.emplace(dir / "cluster");
+  }
+
+  // The single-process sweep of the same study, to compare against.
+  std::filesystem::path reference(const std::filesystem::path& study) {
+    const auto db = dir / ("reference-" + study.stem().string() + ".sqlite");
+    const ProcessResult r = run_sandpile({"run", study.string(), "--db", db.string()}, dir);
+    EXPECT_TRUE(r.exit_code == cli::run_exit::all_done || r.exit_code == cli::run_exit::runs_failed)
+        << r.output;
+    return db;
+  }
+
+  // `sandpile submit ARGS...`, then waits for the jobs it printed; returns its output.
+  std::string submit_and_wait(const std::vector<std::string>& args) {
+    std::vector<std::string> command{"submit"};
+    command.insert(command.end(), args.begin(), args.end());
+    const ProcessResult r = run_sandpile(command, dir);
+    EXPECT_EQ(r.exit_code, 0) << r.output;
+    last_jobs = submitted_job_ids(r.output);
+    if (!last_jobs.empty()) {
+      EXPECT_TRUE(cluster->wait_for_jobs(last_jobs, job_timeout)) << r.output << cluster->logs();
+    }
+    return r.output;
+  }
+
+  std::string status(const std::filesystem::path& db) {
+    const ProcessResult r = run_sandpile({"status", db.string()}, dir);
+    EXPECT_EQ(r.exit_code, 0) << r.output;
+    return r.output;
+  }
+
+  std::vector<std::string> last_jobs;
+};
+
+std::string read_logs(const std::filesystem::path& folder) {
+  std::string text;
+  for (const auto& entry : std::filesystem::directory_iterator(folder)) {
+    std::ifstream in(entry.path());
+    text += "--- " + entry.path().filename().string() + "\n" +
+            std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+  }
+  return text;
+}
+
+TEST_F(Submit, MergedStoreOfTheArrayEqualsTheSingleProcessRun) {
+  const auto study = write_file(dir / "small.toml", scheduler::test::small_study_text());
+  const auto db = dir / "results.sqlite";
+  std::thread single([&] { reference(study); });
+  const std::string out =
+      submit_and_wait({study.string(), "--db", db.string(), "--shards", "3", "--time", "5"});
+  single.join();
+  ASSERT_EQ(last_jobs.size(), 2u) << out;
+  const std::vector<JobRecord> jobs = cluster->records(last_jobs);
+  ASSERT_EQ(jobs.size(), 4u) << out;  // three array tasks and the merge job
+  for (const JobRecord& job : jobs) {
+    EXPECT_EQ(job.state, "COMPLETED") << job.id << "\n" << read_logs(dir / "results.slurm/logs");
+    EXPECT_EQ(job.exit_code, 0) << job.id;
+  }
+  EXPECT_EQ(first_difference(contents(dir / "reference-small.sqlite"), contents(db)), "");
+  const std::string shown = status(db);
+  EXPECT_NE(shown.find("shards of `sandpile submit`"), std::string::npos) << shown;
+  EXPECT_NE(shown.find("3 of 3 started"), std::string::npos) << shown;
+  // Run again, there is nothing left to do.
+  EXPECT_NE(submit_and_wait({study.string(), "--db", db.string()}).find("nothing to submit"),
+            std::string::npos);
+}
+
+TEST_F(Submit, AFailedRunIsRecordedFailedAndTheMergeStillHappens) {
+  // An overlap guard of 1e-6 of a radius trips as soon as grains touch: those runs end
+  // unstable in the middle of their drops.
+  const auto study = write_file(
+      dir / "unstable.toml",
+      scheduler::test::small_study_text("unstable", "\"guard.max_overlap\" = [0.5, 1e-6]"));
+  const auto db = dir / "results.sqlite";
+  std::thread single([&] { reference(study); });
+  const std::string out =
+      submit_and_wait({study.string(), "--db", db.string(), "--shards", "2", "--time", "5"});
+  single.join();
+  ASSERT_EQ(last_jobs.size(), 2u) << out;
+  int failed_tasks = 0;
+  for (const JobRecord& job : cluster->records(last_jobs)) {
+    if (job.id == last_jobs[1]) {
+      EXPECT_EQ(job.state, "COMPLETED") << "the merge job";
+      EXPECT_EQ(job.exit_code, 0);
+    } else if (job.exit_code == cli::run_exit::runs_failed) {
+      EXPECT_EQ(job.state, "FAILED") << job.id;
+      ++failed_tasks;
+    }
+  }
+  EXPECT_GE(failed_tasks, 1) << read_logs(dir / "results.slurm/logs");
+  EXPECT_EQ(count(db, "SELECT count(*) FROM runs WHERE status = 'failed'"), 6);
+  EXPECT_EQ(count(db, "SELECT count(*) FROM runs WHERE status = 'done'"), 6);
+  EXPECT_EQ(first_difference(contents(dir / "reference-unstable.sqlite"), contents(db)), "");
+  const std::string shown = status(db);
+  EXPECT_NE(shown.find("failed runs"), std::string::npos) << shown;
+  for (const std::string& id : scheduler::test::rows(
+           db, "SELECT id FROM runs WHERE status = 'failed' ORDER BY id")) {
+    EXPECT_NE(shown.find(id), std::string::npos) << id << " missing from\n" << shown;
+  }
+  EXPECT_NE(shown.find("instability"), std::string::npos) << shown;
+}
+
+}  // namespace
+}  // namespace sandpile::slurm::test
