@@ -13,4 +13,4 @@ target_compile_definitions(test_slurm PRIVATE
   SANDPILE_BINARY="$<TARGET_FILE:sandpile>")
 add_dependencies(test_slurm sandpile)
 gtest_discover_tests(test_slurm DISCOVERY_TIMEOUT 60
-  PROPERTIES LABELS "slurm" RESOURCE_LOCK slurm_cluster TIMEOUT 300)
+  PROPERTIES LABELS "slurm" RESOURCE_LOCK slurm_cluster TIMEOUT 600)

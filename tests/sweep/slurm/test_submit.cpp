@@ -39,9 +39,14 @@ struct Submit : ::testing::Test {
   }
 
   // The single-process sweep of the same study, to compare against.
-  std::filesystem::path reference(const std::filesystem::path& study) {
+  std::filesystem::path reference(const std::filesystem::path& study, int threads = 2) {
     const auto db = dir / ("reference-" + study.stem().string() + ".sqlite");
-    const ProcessResult r = run_sandpile({"run", study.string(), "--db", db.string()}, dir);
+    const auto log = dir / ("reference-" + study.stem().string() + ".log");
+    const ProcessResult r = scheduler::test::wait_for(
+        scheduler::test::spawn({"run", study.string(), "--db", db.string(), "--threads",
+                                std::to_string(threads)},
+                               log),
+        log);
     EXPECT_TRUE(r.exit_code == cli::run_exit::all_done || r.exit_code == cli::run_exit::runs_failed)
         << r.output;
     return db;
@@ -100,6 +105,70 @@ TEST_F(Submit, MergedStoreOfTheArrayEqualsTheSingleProcessRun) {
   // Run again, there is nothing left to do.
   EXPECT_NE(submit_and_wait({study.string(), "--db", db.string()}).find("nothing to submit"),
             std::string::npos);
+}
+
+// Four runs of 40 grains, about a minute of one core: longer than the time limit leaves
+// before Slurm's signal, which comes 20-50 s into a one-minute limit.
+std::string long_study_text() {
+  return R"(# a study longer than its time limit
+[study]
+name = "long"
+checkpoint_every = 5
+
+[scene]
+model = "composite"
+effects = ["gravity", "contact", "springs", "platform"]
+integrator = "gear6"
+
+[grain]
+L = 3e-3
+L_over_r = 4
+spread = 0.1
+
+[drop]
+grains = 40
+height = 2e-3
+max_time = 0.05
+
+[sweep]
+mode = "grid"
+seeds = { count = 4, base = 1 }
+)";
+}
+
+TEST_F(Submit, TasksStoppedByTheirTimeLimitFinishWhenSubmittedAgain) {
+  const auto study = write_file(dir / "long.toml", long_study_text());
+  const auto db = dir / "results.sqlite";
+  std::thread single([&] { reference(study, 1); });
+  bool stopped = false;
+  int submissions = 0;
+  for (; submissions < 20; ++submissions) {
+    const std::string out = submit_and_wait({study.string(), "--db", db.string(), "--shards",
+                                             "1", "--time", "1", "--stop-before", "10"});
+    if (out.find("nothing to submit") != std::string::npos) break;
+    ASSERT_EQ(last_jobs.size(), 2u) << out;
+    for (const JobRecord& job : cluster->records(last_jobs)) {
+      if (job.id == last_jobs[1]) {
+        EXPECT_EQ(job.state, "COMPLETED") << "the merge job";
+        continue;
+      }
+      // Signalled before the limit, the task checkpoints and ends by itself.
+      EXPECT_NE(job.state, "TIMEOUT") << job.id << "\n" << read_logs(dir / "results.slurm/logs");
+      if (job.exit_code == cli::run_exit::interrupted_by_sigint) {
+        stopped = true;
+        // The merge carries the checkpoints of the unfinished runs into the merged store.
+        EXPECT_GE(count(db, "SELECT count(*) FROM checkpoints"), 1);
+      } else {
+        EXPECT_EQ(job.exit_code, cli::run_exit::all_done) << job.id;
+      }
+    }
+  }
+  single.join();
+  EXPECT_TRUE(stopped) << "no task was stopped by its time limit\n"
+                       << read_logs(dir / "results.slurm/logs");
+  EXPECT_GE(submissions, 2);
+  EXPECT_EQ(count(db, "SELECT count(*) FROM runs WHERE status = 'done'"), 4);
+  EXPECT_EQ(first_difference(contents(dir / "reference-long.sqlite"), contents(db)), "");
 }
 
 TEST_F(Submit, AFailedRunIsRecordedFailedAndTheMergeStillHappens) {
