@@ -14,3 +14,7 @@ target_compile_definitions(test_slurm PRIVATE
 add_dependencies(test_slurm sandpile)
 gtest_discover_tests(test_slurm DISCOVERY_TIMEOUT 60
   PROPERTIES LABELS "slurm" RESOURCE_LOCK slurm_cluster TIMEOUT 600)
+# The farm test needs to know whether `sandpile run --mpi` exists in this build.
+if(SANDPILE_MPI)
+  target_compile_definitions(test_slurm PRIVATE SANDPILE_MPI=1)
+endif()

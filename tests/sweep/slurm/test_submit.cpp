@@ -107,6 +107,26 @@ TEST_F(Submit, MergedStoreOfTheArrayEqualsTheSingleProcessRun) {
             std::string::npos);
 }
 
+// One job: rank 0 writes the store, the other rank runs; two ranks fit the test node's two
+// cores.
+TEST_F(Submit, FarmUnderSrunEqualsTheSingleProcessRun) {
+#ifndef SANDPILE_MPI
+  GTEST_SKIP() << "configured with SANDPILE_MPI=OFF: sandpile has no --mpi";
+#endif
+  const auto study = write_file(dir / "small.toml", scheduler::test::small_study_text());
+  const auto db = dir / "results.sqlite";
+  std::thread single([&] { reference(study); });
+  const std::string out = submit_and_wait(
+      {study.string(), "--db", db.string(), "--mpi", "--ntasks", "2", "--time", "5"});
+  single.join();
+  ASSERT_EQ(last_jobs.size(), 1u) << out;
+  for (const JobRecord& job : cluster->records(last_jobs)) {
+    EXPECT_EQ(job.state, "COMPLETED") << read_logs(dir / "results.slurm/logs");
+    EXPECT_EQ(job.exit_code, 0);
+  }
+  EXPECT_EQ(first_difference(contents(dir / "reference-small.sqlite"), contents(db)), "");
+}
+
 // Four runs of 40 grains, about a minute of one core: longer than the time limit leaves
 // before Slurm's signal, which comes 20-50 s into a one-minute limit.
 std::string long_study_text() {
