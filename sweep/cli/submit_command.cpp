@@ -226,9 +226,10 @@ void submit(const SubmitOptions& o) {
   }
   const std::string ids =
       merge_only ? submission.merge : submission.array + "," + submission.merge;
-  fmt::print("watch them: squeue -j {}; sandpile status {}\nshards stopped by their time limit "
-             "checkpoint; this command run again resubmits them\n",
-             ids, layout.db().string());
+  fmt::print("watch them: squeue -j {}; sandpile status {}\n{}\n", ids, layout.db().string(),
+             o.requeue ? "shards stopped by their time limit checkpoint and requeue themselves"
+                       : "shards stopped by their time limit checkpoint; this command run again "
+                         "resubmits them");
 }
 
 }  // namespace

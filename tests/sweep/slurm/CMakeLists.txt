@@ -18,3 +18,13 @@ gtest_discover_tests(test_slurm DISCOVERY_TIMEOUT 60
 if(SANDPILE_MPI)
   target_compile_definitions(test_slurm PRIVATE SANDPILE_MPI=1)
 endif()
+
+# The scripts `submit --dry-run` prints: no cluster needed.
+sandpile_add_test(test_submit_scripts
+  SOURCES
+    test_submit_scripts.cpp
+    ../scheduler/scheduler_test_support.cpp
+  LIBS sandpile_store fmt::fmt
+  LABELS sweep)
+target_include_directories(test_submit_scripts PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../scheduler)
+add_dependencies(test_submit_scripts sandpile)
