@@ -16,8 +16,7 @@ namespace sandpile::cli {
 
 namespace {
 
-ShardProgress read_one(const std::filesystem::path& path, std::int64_t index,
-                       std::int64_t count) {
+ShardProgress read_one(const std::filesystem::path& path, std::int64_t index, std::int64_t count) {
   store::SqliteDb db = store::open_store_read_only(path);
   ShardProgress progress;
   progress.index = index;
@@ -91,7 +90,8 @@ void print_shard_status(const std::filesystem::path& db, std::ostream& out) {
   const auto count = layout.existing_shard_count();
   if (!count) return;
   const std::vector<ShardProgress> shards = read_shard_progress(layout, *count);
-  fmt::print(out, "\nshards of `sandpile submit` in {} ({} of {} started; `merge` folds them in):\n",
+  fmt::print(out,
+             "\nshards of `sandpile submit` in {} ({} of {} started; `merge` folds them in):\n",
              layout.folder().string(), shards.size(), *count);
   store::QueryResult table;
   table.columns = {"shard", "done", "failed", "pending", "running", "drops_done", "drops"};

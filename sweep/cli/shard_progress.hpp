@@ -18,7 +18,7 @@ namespace sandpile::cli {
 struct ShardProgress {
   std::int64_t index = 0;
   store::StatusCounts runs;  // the runs of the shard (every study in its store)
-  std::int64_t drops_done = 0, drops_planned = 0;  // checkpointed drops count as done
+  std::int64_t drops_done = 0, drops_planned = 0;           // checkpointed drops count as done
   std::vector<std::pair<std::string, std::string>> failed;  // run id, reason
 };
 

@@ -60,9 +60,9 @@ ProgramResult run_program(const std::vector<std::string>& args) {
   if (rc != 0) {
     ::close(out_pipe[0]);
     ::close(err_pipe[0]);
-    throw std::runtime_error(fmt::format(
-        "cannot start {}: {}; is this a Slurm login node (the client tools on PATH)?", args[0],
-        std::strerror(rc)));
+    throw std::runtime_error(
+        fmt::format("cannot start {}: {}; is this a Slurm login node (the client tools on PATH)?",
+                    args[0], std::strerror(rc)));
   }
   ProgramResult result;
   // sbatch and squeue print little, so reading stdout to its end before stderr cannot block.

@@ -82,9 +82,8 @@ std::string exit_status_names() {
 }  // namespace
 
 std::string array_script(const SlurmLayout& layout, const SubmitJob& job) {
-  const std::string resubmit =
-      fmt::format("{} submit {} --db {}", job.sandpile.string(), job.study.string(),
-                  layout.db().string());
+  const std::string resubmit = fmt::format("{} submit {} --db {}", job.sandpile.string(),
+                                           job.study.string(), layout.db().string());
   std::string text = fmt::format(
       "#!/bin/bash\n"
       "# Written by `sandpile submit`: array task i runs shard i of {} of study '{}'\n"
@@ -99,7 +98,7 @@ std::string array_script(const SlurmLayout& layout, const SubmitJob& job) {
       job.shards, job.study_name, job.study.string(), layout.folder().string(), resubmit,
       layout.array_script().string(), job_name(job, ""), job.shards - 1, job.stop_before_s,
       sbatch_path(layout.logs()), resource_lines(job.resources, true),
-      job.requeue ? "#SBATCH --requeue\n" : "");
+      job.requeue ? "#SBATCH --requeue\n#SBATCH --open-mode=append\n" : "");
   text += fmt::format(
       "set -u\n"
       "readonly sandpile={} study={} folder={} shards={}\n"
@@ -118,13 +117,13 @@ std::string array_script(const SlurmLayout& layout, const SubmitJob& job) {
       "sandpile status $db lists them\" ;;\n"
       "  \"$stopped_int\" | \"$stopped_term\")\n"
       "    echo \"sandpile submit: shard $shard stopped before its time limit and "
-      "checkpointed; {} resubmits it\"\n"
+      "checkpointed; {}\"\n"
       "{}"
       "    ;;\n"
       "  *) echo \"sandpile submit: shard $shard: sandpile run exited with status $status\" ;;\n"
       "esac\n"
       "exit \"$status\"\n",
-      resubmit,
+      job.requeue ? "it requeues itself" : resubmit + " resubmits it",
       job.requeue ? "    scontrol requeue \"${SLURM_ARRAY_JOB_ID}_${SLURM_ARRAY_TASK_ID}\" && "
                     "exit 0\n"
                   : "");
@@ -178,9 +177,9 @@ std::string mpi_script(const SlurmLayout& layout, const SubmitJob& job) {
       "srun --mpi=pmix \"$sandpile\" run \"$study\" --db \"$db\" --mpi --progress-every 60 ",
       job.study_name, job.study.string(), layout.db().string(), job.mpi_tasks - 1,
       job.sandpile.string(), job.study.string(), layout.db().string(), job_name(job, "-mpi"),
-      job.mpi_tasks, job.stop_before_s, sbatch_path(layout.logs()),
-      resource_lines(resources, true), shell_quote(job.sandpile.string()),
-      shell_quote(job.study.string()), shell_quote(layout.db().string()), exit_status_names());
+      job.mpi_tasks, job.stop_before_s, sbatch_path(layout.logs()), resource_lines(resources, true),
+      shell_quote(job.sandpile.string()), shell_quote(job.study.string()),
+      shell_quote(layout.db().string()), exit_status_names());
   text += run_in_background;
   text += "exit \"$status\"\n";
   return text;

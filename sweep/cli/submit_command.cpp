@@ -50,8 +50,8 @@ std::int64_t shard_count(const SubmitOptions& o, const SlurmLayout& layout, std:
     return *existing;
   }
   if (o.shards > runs) {
-    throw std::runtime_error(fmt::format("--shards {}: study '{}' has only {} run(s)", o.shards,
-                                         o.study, runs));
+    throw std::runtime_error(
+        fmt::format("--shards {}: study '{}' has only {} run(s)", o.shards, o.study, runs));
   }
   if (o.shards != 0) return o.shards;
   // One run per worker thread of a task: short tasks, and a task's threads all busy.
@@ -163,9 +163,10 @@ void submit_mpi(const SubmitOptions& o, const sweep::Study& study, const SlurmLa
   Submission submission;
   submission.mpi = id;
   append_submission(layout, submission);
-  fmt::print("submitted MPI job {} ({} ranks) of study '{}' into {}\nwatch it: squeue -j {}; "
-             "sandpile status {}\n",
-             id, job.mpi_tasks, study.name, layout.db().string(), id, layout.db().string());
+  fmt::print(
+      "submitted MPI job {} ({} ranks) of study '{}' into {}\nwatch it: squeue -j {}; "
+      "sandpile status {}\n",
+      id, job.mpi_tasks, study.name, layout.db().string(), id, layout.db().string());
 }
 
 void submit(const SubmitOptions& o) {
@@ -182,8 +183,8 @@ void submit(const SubmitOptions& o) {
   const std::string merge_text = merge_script(layout, job);
   const bool merge_only = open.empty();
   if (merge_only && !merge_pending(layout, count)) {
-    fmt::print("every run of study '{}' is done or failed in {}; nothing to submit\n",
-               study.name, layout.db().string());
+    fmt::print("every run of study '{}' is done or failed in {}; nothing to submit\n", study.name,
+               layout.db().string());
     return;
   }
   const std::string array_list = index_ranges(open);
@@ -194,8 +195,10 @@ void submit(const SubmitOptions& o) {
                                 layout.array_script().string()));
     }
     print_dry_run(layout.merge_script(), merge_text,
-                  fmt::format("sbatch --parsable {}{}", merge_only ? "" : "--dependency=afterany:"
-                                                                          "<array job id> ",
+                  fmt::format("sbatch --parsable {}{}",
+                              merge_only ? ""
+                                         : "--dependency=afterany:"
+                                           "<array job id> ",
                               layout.merge_script().string()));
     return;
   }
@@ -215,17 +218,17 @@ void submit(const SubmitOptions& o) {
   submission.merge = sbatch(merge_args);
   append_submission(layout, submission);
   if (merge_only) {
-    fmt::print("every run of study '{}' is done or failed in its shards; submitted merge job {} "
-               "into {}\n",
-               study.name, submission.merge, layout.db().string());
+    fmt::print(
+        "every run of study '{}' is done or failed in its shards; submitted merge job {} "
+        "into {}\n",
+        study.name, submission.merge, layout.db().string());
   } else {
-    fmt::print("submitted array job {} (shards {} of {} of study '{}') and merge job {} after "
-               "it into {}\n",
-               submission.array, array_list, count, study.name, submission.merge,
-               layout.db().string());
+    fmt::print(
+        "submitted array job {} (shards {} of {} of study '{}') and merge job {} after "
+        "it into {}\n",
+        submission.array, array_list, count, study.name, submission.merge, layout.db().string());
   }
-  const std::string ids =
-      merge_only ? submission.merge : submission.array + "," + submission.merge;
+  const std::string ids = merge_only ? submission.merge : submission.array + "," + submission.merge;
   fmt::print("watch them: squeue -j {}; sandpile status {}\n{}\n", ids, layout.db().string(),
              o.requeue ? "shards stopped by their time limit checkpoint and requeue themselves"
                        : "shards stopped by their time limit checkpoint; this command run again "

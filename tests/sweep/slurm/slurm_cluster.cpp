@@ -73,7 +73,8 @@ std::optional<std::string> missing_slurm_programs() {
   std::string missing;
   for (const char* program :
        {"munged", "mungekey", "slurmctld", "slurmd", "sbatch", "squeue", "scontrol", "srun"}) {
-    if (!executable_on_path(program)) missing += (missing.empty() ? "" : ", ") + std::string(program);
+    if (!executable_on_path(program))
+      missing += (missing.empty() ? "" : ", ") + std::string(program);
   }
   if (missing.empty()) return std::nullopt;
   return missing;
@@ -130,8 +131,8 @@ std::vector<JobRecord> SlurmCluster::records(const std::vector<std::string>& ids
 }
 
 std::string SlurmCluster::logs() const {
-  return fmt::format("\n--- slurmctld.log\n{}\n--- slurmd.log\n{}", read_text(folder_ / "slurmctld.log"),
-                     read_text(folder_ / "slurmd.log"));
+  return fmt::format("\n--- slurmctld.log\n{}\n--- slurmd.log\n{}",
+                     read_text(folder_ / "slurmctld.log"), read_text(folder_ / "slurmd.log"));
 }
 
 std::vector<std::string> submitted_job_ids(const std::string& submit_output) {

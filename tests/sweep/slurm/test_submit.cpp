@@ -43,9 +43,9 @@ struct Submit : ::testing::Test {
     const auto db = dir / ("reference-" + study.stem().string() + ".sqlite");
     const auto log = dir / ("reference-" + study.stem().string() + ".log");
     const ProcessResult r = scheduler::test::wait_for(
-        scheduler::test::spawn({"run", study.string(), "--db", db.string(), "--threads",
-                                std::to_string(threads)},
-                               log),
+        scheduler::test::spawn(
+            {"run", study.string(), "--db", db.string(), "--threads", std::to_string(threads)},
+            log),
         log);
     EXPECT_TRUE(r.exit_code == cli::run_exit::all_done || r.exit_code == cli::run_exit::runs_failed)
         << r.output;
@@ -163,8 +163,8 @@ TEST_F(Submit, TasksStoppedByTheirTimeLimitFinishWhenSubmittedAgain) {
   bool stopped = false;
   int submissions = 0;
   for (; submissions < 20; ++submissions) {
-    const std::string out = submit_and_wait({study.string(), "--db", db.string(), "--shards",
-                                             "1", "--time", "1", "--stop-before", "10"});
+    const std::string out = submit_and_wait({study.string(), "--db", db.string(), "--shards", "1",
+                                             "--time", "1", "--stop-before", "10"});
     if (out.find("nothing to submit") != std::string::npos) break;
     ASSERT_EQ(last_jobs.size(), 2u) << out;
     for (const JobRecord& job : cluster->records(last_jobs)) {
@@ -219,8 +219,8 @@ TEST_F(Submit, AFailedRunIsRecordedFailedAndTheMergeStillHappens) {
   EXPECT_EQ(first_difference(contents(dir / "reference-unstable.sqlite"), contents(db)), "");
   const std::string shown = status(db);
   EXPECT_NE(shown.find("failed runs"), std::string::npos) << shown;
-  for (const std::string& id : scheduler::test::rows(
-           db, "SELECT id FROM runs WHERE status = 'failed' ORDER BY id")) {
+  for (const std::string& id :
+       scheduler::test::rows(db, "SELECT id FROM runs WHERE status = 'failed' ORDER BY id")) {
     EXPECT_NE(shown.find(id), std::string::npos) << id << " missing from\n" << shown;
   }
   EXPECT_NE(shown.find("instability"), std::string::npos) << shown;

@@ -24,11 +24,10 @@ struct SubmitDryRun : ::testing::Test {
 };
 
 TEST_F(SubmitDryRun, PrintsTheArrayAndMergeScriptsAndSubmitsNothing) {
-  const ProcessResult r = run_sandpile({"submit", study.string(), "--db", db.string(), "--time",
-                                        "2:00:00", "--stop-before", "600", "--cpus-per-task", "2",
-                                        "--partition", "long", "--sbatch-arg=--qos=big",
-                                        "--dry-run"},
-                                       dir);
+  const ProcessResult r = run_sandpile(
+      {"submit", study.string(), "--db", db.string(), "--time", "2:00:00", "--stop-before", "600",
+       "--cpus-per-task", "2", "--partition", "long", "--sbatch-arg=--qos=big", "--dry-run"},
+      dir);
   ASSERT_EQ(r.exit_code, 0) << r.output;
   for (const std::string line :
        {"#SBATCH --array=0-2", "#SBATCH --signal=B:INT@600", "#SBATCH --time=2:00:00",
@@ -37,10 +36,10 @@ TEST_F(SubmitDryRun, PrintsTheArrayAndMergeScriptsAndSubmitsNothing) {
         "--dependency=afterany:<array job id>", "shard-*-of-0003.sqlite"}) {
     EXPECT_NE(r.output.find(line), std::string::npos) << line << " missing from\n" << r.output;
   }
-  const std::string statuses = "readonly all_done=" + std::to_string(cli::run_exit::all_done) +
-                               " runs_failed=" + std::to_string(cli::run_exit::runs_failed) +
-                               " stopped_int=" +
-                               std::to_string(cli::run_exit::interrupted_by_sigint);
+  const std::string statuses =
+      "readonly all_done=" + std::to_string(cli::run_exit::all_done) +
+      " runs_failed=" + std::to_string(cli::run_exit::runs_failed) +
+      " stopped_int=" + std::to_string(cli::run_exit::interrupted_by_sigint);
   EXPECT_NE(r.output.find(statuses), std::string::npos) << r.output;
   EXPECT_FALSE(std::filesystem::exists(db));
   EXPECT_FALSE(std::filesystem::exists(dir / "results.slurm"));
