@@ -127,8 +127,9 @@ TEST_F(Submit, FarmUnderSrunEqualsTheSingleProcessRun) {
   EXPECT_EQ(first_difference(contents(dir / "reference-small.sqlite"), contents(db)), "");
 }
 
-// Four runs of 40 grains, about a minute of one core: longer than the time limit leaves
-// before Slurm's signal, which comes 20-50 s into a one-minute limit.
+// Four runs of 40 grains, about a minute of one core: longer than the time before Slurm's
+// signal, which came 20-29 s into a one-minute limit on the test cluster whatever the lead
+// asked for (slurmctld checks time limits periodically).
 std::string long_study_text() {
   return R"(# a study longer than its time limit
 [study]
