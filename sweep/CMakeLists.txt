@@ -18,13 +18,19 @@ add_library(sandpile_cli STATIC
   cli/lammps_peer.cpp
   cli/resolve_run.cpp
   cli/stored_heap.cpp
+  cli/shard_progress.cpp
+  cli/slurm_client.cpp
+  cli/slurm_layout.cpp
+  cli/slurm_scripts.cpp
+  cli/submission_log.cpp
 )
 target_include_directories(sandpile_cli PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(sandpile_cli PUBLIC sandpile_engine sandpile_render CLI11::CLI11 fmt::fmt
   PRIVATE sandpile_study sandpile_scheduler sandpile_store sandpile_warnings)
 
 add_executable(sandpile cli/main.cpp cli/check_command.cpp cli/run_command.cpp cli/store_commands.cpp
-  cli/drops_so_far.cpp cli/forget_command.cpp cli/cost_rate.cpp cli/unexpected_arguments.cpp)
+  cli/drops_so_far.cpp cli/forget_command.cpp cli/cost_rate.cpp cli/unexpected_arguments.cpp
+  cli/submit_command.cpp)
 find_package(nlohmann_json REQUIRED)
 target_link_libraries(sandpile PRIVATE sandpile_cli sandpile_study sandpile_scheduler sandpile_store
   nlohmann_json::nlohmann_json sandpile_warnings)

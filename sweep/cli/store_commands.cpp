@@ -22,6 +22,7 @@
 #include "sweep/cli/resolve_run.hpp"
 #include "sweep/cli/summary_json.hpp"
 #include "sweep/store/json_string.hpp"
+#include "sweep/cli/shard_progress.hpp"
 #include "sweep/store/merge.hpp"
 #include "sweep/store/query.hpp"
 #include "sweep/store/schema.hpp"
@@ -85,6 +86,7 @@ void status(const std::string& path) {
     fmt::print("\nrunning runs (a lease not renewed by its expiry is taken over):\n");
     store::write_result(s.running, store::OutputFormat::table, std::cout);
   }
+  print_shard_status(path, std::cout);
 }
 
 struct QueryOptions {
