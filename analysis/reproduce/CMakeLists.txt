@@ -10,6 +10,7 @@ add_library(sandpile_reproduce STATIC
   report_parts.cpp
   report_writer.cpp
   reproduce_command.cpp
+  shape_verdicts.cpp
   study_runner.cpp
 )
 target_link_libraries(sandpile_reproduce

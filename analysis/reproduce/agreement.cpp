@@ -4,17 +4,24 @@
 #include <cmath>
 
 namespace sandpile::reproduce {
+namespace {
+
+bool finite(analysis::Interval ci) {
+  return std::isfinite(ci.low) && std::isfinite(ci.high);
+}
+
+}  // namespace
 
 std::string_view verdict_text(Verdict verdict) {
   switch (verdict) {
     case Verdict::agree:
-      return "yes";
+      return "reproduced";
     case Verdict::disagree:
-      return "**no**";
+      return "**not reproduced**";
     case Verdict::undetermined:
-      return "n/a";
+      return "undetermined";
   }
-  return "n/a";
+  return "undetermined";
 }
 
 double deviation_in_sigmas(double ours, double sigma, double paper, double paper_half_digit) {
@@ -31,20 +38,43 @@ Verdict compare_value(double ours, double sigma, double paper, double paper_half
   return std::fabs(d) <= agreement_sigmas ? Verdict::agree : Verdict::disagree;
 }
 
-Verdict interval_contains(analysis::Interval ci95, double value) {
-  if (!std::isfinite(ci95.low) || !std::isfinite(ci95.high)) return Verdict::undetermined;
-  return ci95.low <= value && value <= ci95.high ? Verdict::agree : Verdict::disagree;
+Verdict negligible(analysis::Interval ci95, double margin) {
+  if (!finite(ci95) || !(margin >= 0)) return Verdict::undetermined;
+  if (-margin <= ci95.low && ci95.high <= margin) return Verdict::agree;
+  if (ci95.low > margin || ci95.high < -margin) return Verdict::disagree;
+  return Verdict::undetermined;
 }
 
-Verdict interval_below(analysis::Interval ci95, double value) {
-  if (!std::isfinite(ci95.low) || !std::isfinite(ci95.high)) return Verdict::undetermined;
-  return ci95.high < value ? Verdict::agree : Verdict::disagree;
+Verdict decreases(analysis::Interval ci95, double margin) {
+  if (!finite(ci95) || !(margin >= 0)) return Verdict::undetermined;
+  if (ci95.high < 0) return Verdict::agree;
+  if (ci95.low >= -margin) return Verdict::disagree;
+  return Verdict::undetermined;
 }
 
-Verdict exceeds(double larger, double smaller, double sigma) {
-  if (!std::isfinite(larger) || !std::isfinite(smaller) || !std::isfinite(sigma))
+Verdict exceeds(double larger, double smaller, double sigma, double margin) {
+  if (!std::isfinite(larger) || !std::isfinite(smaller) || !std::isfinite(sigma) ||
+      !std::isfinite(margin))
     return Verdict::undetermined;
-  return larger - smaller > agreement_sigmas * sigma ? Verdict::agree : Verdict::disagree;
+  const double d = larger - smaller;
+  if (d > agreement_sigmas * sigma) return Verdict::agree;
+  if (d + agreement_sigmas * sigma < margin) return Verdict::disagree;
+  return Verdict::undetermined;
+}
+
+analysis::Interval interval95(double value, double sigma) {
+  return {value - 1.96 * sigma, value + 1.96 * sigma};
+}
+
+Verdict majority(int hits, int total) {
+  if (total < min_majority_total || hits < 0 || hits > total) return Verdict::undetermined;
+  // Wilson score interval, z = 1.96.
+  const double n = total, p = hits / n, z = 1.96;
+  const double centre = (p + z * z / (2 * n)) / (1 + z * z / n);
+  const double half = z * std::sqrt(p * (1 - p) / n + z * z / (4 * n * n)) / (1 + z * z / n);
+  if (centre - half > 0.5) return Verdict::agree;
+  if (centre + half < 0.5) return Verdict::disagree;
+  return Verdict::undetermined;
 }
 
 Verdict irregular_losses(double interval_cv, double amount_cv, int losing_drops) {
@@ -56,13 +86,36 @@ Verdict irregular_losses(double interval_cv, double amount_cv, int losing_drops)
                                                                 : Verdict::undetermined;
 }
 
+Verdict power_law_not_rejected(double gof_p, int n_tail) {
+  if (!std::isfinite(gof_p) || n_tail < min_tail) return Verdict::undetermined;
+  return gof_p >= power_law_p_threshold ? Verdict::agree : Verdict::disagree;
+}
+
+namespace {
+
+bool significant(double ratio, double p, bool positive) {
+  return std::isfinite(ratio) && (positive ? ratio > 0 : ratio < 0) && std::isfinite(p) &&
+         p < power_law_p_threshold;
+}
+
+}  // namespace
+
 bool clearly_power_law(double gof_p, double ratio_exponential, double p_exponential,
                        double ratio_lognormal, double p_lognormal) {
-  const auto beats = [](double ratio, double p) {
-    return std::isfinite(ratio) && ratio > 0 && std::isfinite(p) && p < power_law_p_threshold;
-  };
   return std::isfinite(gof_p) && gof_p >= power_law_p_threshold &&
-         beats(ratio_exponential, p_exponential) && beats(ratio_lognormal, p_lognormal);
+         significant(ratio_exponential, p_exponential, true) &&
+         significant(ratio_lognormal, p_lognormal, true);
+}
+
+Verdict not_clearly_power_law(double gof_p, double ratio_exponential, double p_exponential,
+                              double ratio_lognormal, double p_lognormal, int n_tail) {
+  if (!std::isfinite(gof_p)) return Verdict::undetermined;
+  if (clearly_power_law(gof_p, ratio_exponential, p_exponential, ratio_lognormal, p_lognormal))
+    return Verdict::disagree;
+  if (gof_p < power_law_p_threshold || significant(ratio_exponential, p_exponential, false) ||
+      significant(ratio_lognormal, p_lognormal, false))
+    return Verdict::agree;
+  return n_tail >= min_tail ? Verdict::agree : Verdict::undetermined;
 }
 
 }  // namespace sandpile::reproduce

@@ -134,6 +134,53 @@ std::string trend_text(const analysis::db::Trend& t) {
                      interval_text(t.ci95, 4));
 }
 
+// The N at which Φ(N) is shown: the paper's range from 50 to 1800 grains, up to the run's size;
+// a variant whose piles are smaller than that gets five even steps instead.
+std::vector<int> phi_of_n_sizes(int grains) {
+  std::vector<int> sizes;
+  for (int n :
+       {50, 100, 150, 200, 300, 400, 500, 600, 700, 800, 900, 1000, 1100, 1200, 1400, 1600, 1800})
+    if (n <= grains) sizes.push_back(n);
+  if (sizes.size() >= 3) return sizes;
+  sizes.clear();
+  for (int k = 1; k <= 5; ++k) sizes.push_back(std::max(2, grains * k / 5));
+  return sizes;
+}
+
+// Φ(N): each run's slope when it had N grains (the mean over drops N/2 + 1 … N), averaged over
+// the seeds, for every model; its own figure and table, apart from the drop-by-drop lines.
+std::string phi_of_n_part(const ReproduceContext& ctx, const analysis::db::SlopeEnsembles& e,
+                          const std::string& caption) {
+  analysis::PlotSpec spec;
+  spec.title = "Slope against pile size (Fig. 3), time average over drops N/2+1 ... N";
+  spec.x_label = "grains in the pile N";
+  spec.y_label = "slope Phi(N) [deg]";
+  spec.caption = caption + "; error bars: larger of s.e. over seeds and within runs";
+  std::string table =
+      "| model | N | seeds | Φ(N) Eq. 13 [deg] | Φ(N) line fit [deg] |\n"
+      "|---|---|---|---|---|\n";
+  for (const auto& set : e.sets) {
+    const auto& first = e.first_run(set);
+    const std::string model = is_round(first.model) ? "round grains" : "composite grains";
+    analysis::PointSeries series{model, {}, {}, {}};
+    for (int n : phi_of_n_sizes(static_cast<int>(first.grains))) {
+      const EnsembleSlope at = slope_at(e, set, n, 0), fit = slope_at(e, set, n, 1);
+      if (at.runs == 0 || !std::isfinite(at.mean)) continue;
+      table += fmt::format("| {} | {} | {} | {} | {} |\n", model, n, at.runs,
+                           value_pm(at.mean, ensemble_error(at), 2),
+                           value_pm(fit.mean, ensemble_error(fit), 2));
+      const double error = ensemble_error(at);
+      series.x.push_back(n), series.y.push_back(at.mean);
+      series.y_error.push_back(std::isfinite(error) ? error : 0.0);
+    }
+    spec.points.push_back(std::move(series));
+  }
+  return "### Φ(N): the slope at each pile size\n\nEach run's Φ when it held N grains, the mean "
+         "of Eq. 11–13 over drops N/2 + 1 … N, averaged over its seeds.\n\n" +
+         table + "\n" + ctx.plot(spec, "fig3b-slope-at-n", "Fig. 3b: slope against pile size") +
+         "\n";
+}
+
 }  // namespace
 
 FigureSection reproduce_fig3(const ReproduceContext& ctx, const std::vector<std::string>& studies) {
@@ -183,34 +230,55 @@ FigureSection reproduce_fig3(const ReproduceContext& ctx, const std::vector<std:
     const int small = round ? sizes.round_small : sizes.composite_small;
     const EnsembleSlope at_small = slope_at(*e, set, small, 0);
     const EnsembleSlope fit_small = slope_at(*e, set, small, 1);
+    const double small_error = ensemble_error(at_small), large_error = ensemble_error(eq13);
+    const double difference = at_small.mean - eq13.mean;
+    const double difference_error = std::hypot(small_error, large_error);
+    // A trend that changes Φ by less than the paper's resolution over the sizes it compared is
+    // no trend it could have seen: the margin of the trend tests, per grain.
+    const double span = static_cast<double>(first.grains - small);
+    const double per_grain_margin = span > 0 ? slope_resolution_deg / span : std::nan("");
+    const std::string margin_text =
+        fmt::format("{:.2g}°/grain: {}° over N = {} … {}", per_grain_margin, slope_resolution_deg,
+                    small, first.grains);
     if (!round) {
       section.rows.push_back(
           {fmt::format("Φ, composite grains L/r = 4, N = {}", small), "≈ 21°",
-           value_pm(at_small.mean, ensemble_error(at_small), 2, "°"),
-           compare_value(at_small.mean, ensemble_error(at_small), paper_slope_deg,
-                         paper_slope_half_digit),
+           value_pm(at_small.mean, small_error, 2, "°"),
+           compare_value(at_small.mean, small_error, paper_slope_deg, paper_slope_half_digit),
            fmt::format("mean over drops {}–{}, {} seed(s)", small / 2 + 1, small, at_small.runs)});
       section.rows.push_back(
           {fmt::format("Φ, composite grains L/r = 4, N = {}", first.grains), "≈ 21°",
-           value_pm(eq13.mean, ensemble_error(eq13), 2, "°"),
-           compare_value(eq13.mean, ensemble_error(eq13), paper_slope_deg, paper_slope_half_digit),
+           value_pm(eq13.mean, large_error, 2, "°"),
+           compare_value(eq13.mean, large_error, paper_slope_deg, paper_slope_half_digit),
            fmt::format("line fit of the flank: {}",
                        value_pm(fit.mean, ensemble_error(fit), 2, "°"))});
+      section.rows.push_back(
+          {fmt::format("Φ(N = {}) − Φ(N = {}), composite grains", small, first.grains),
+           "0 (≈ 21° at both)",
+           fmt::format("{}, 95 % {}", value_pm(difference, difference_error, 2, "°"),
+                       interval_text(interval95(difference, difference_error), 2)),
+           negligible(interval95(difference, difference_error), slope_resolution_deg),
+           fmt::format("criterion: the 95 % interval within ±{}° reproduces, wholly outside it "
+                       "does not",
+                       slope_resolution_deg)});
       section.rows.push_back({"dΦ/dN, composite grains", "0 (Φ independent of N)",
-                              trend_text(eq13.trend), interval_contains(eq13.trend.ci95, 0.0),
-                              "criterion: the 95 % interval contains 0"});
+                              trend_text(eq13.trend), negligible(eq13.trend.ci95, per_grain_margin),
+                              "criterion: the 95 % interval within ±" + margin_text +
+                                  " reproduces, wholly outside it does not"});
     } else {
       section.rows.push_back(
           {fmt::format("Φ, round grains with friction, N = {} and {}", small, first.grains),
            "decreases as N grows",
-           fmt::format("{} → {}", value_pm(at_small.mean, ensemble_error(at_small), 2, "°"),
-                       value_pm(eq13.mean, ensemble_error(eq13), 2, "°")),
-           exceeds(at_small.mean, eq13.mean,
-                   std::hypot(ensemble_error(at_small), ensemble_error(eq13))),
-           "criterion: the smaller pile is steeper by more than 2σ"});
-      section.rows.push_back({"dΦ/dN, round grains", "< 0", trend_text(eq13.trend),
-                              interval_below(eq13.trend.ci95, 0.0),
-                              "criterion: the whole 95 % interval is below 0"});
+           fmt::format("{} → {}", value_pm(at_small.mean, small_error, 2, "°"),
+                       value_pm(eq13.mean, large_error, 2, "°")),
+           exceeds(at_small.mean, eq13.mean, difference_error, slope_resolution_deg),
+           fmt::format("criterion: the smaller pile steeper by more than 2σ reproduces; less "
+                       "than {}° steeper at 2σ does not",
+                       slope_resolution_deg)});
+      section.rows.push_back(
+          {"dΦ/dN, round grains", "< 0", trend_text(eq13.trend),
+           decreases(eq13.trend.ci95, per_grain_margin),
+           "criterion: the 95 % interval below 0 reproduces; above −" + margin_text + " does not"});
     }
     body += fmt::format("| {} | {} | {} | {} | {} | {} |\n", model, small, at_small.runs,
                         value_pm(at_small.mean, ensemble_error(at_small), 2),
@@ -218,6 +286,7 @@ FigureSection reproduce_fig3(const ReproduceContext& ctx, const std::vector<std:
                         trend_text(at_small.trend));
   }
   body += "\n" + ctx.plot(spec, "fig3-slope-vs-n", "Fig. 3: slope against grains dropped") + "\n";
+  body += "\n" + phi_of_n_part(ctx, *e, spec.caption);
   return section;
 }
 

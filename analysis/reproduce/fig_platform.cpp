@@ -153,13 +153,14 @@ FigureSection reproduce_fig5_6(const ReproduceContext& ctx,
        irregular_losses(cv, amount_cv, static_cast<int>(losses.size())),
        fmt::format("criterion: irregular times or amounts, CV ≥ {} (regular 0, Poisson 1)",
                    irregular_cv)});
-  section.rows.push_back({"avalanches that leave the mass unchanged (Fig. 6)", "many small ones",
-                          fmt::format("{} of {} avalanches (N_A ≥ 1), {:.0f} %", missed.missed,
-                                      missed.avalanches, 100 * missed.fraction()),
-                          missed.avalanches < 10
-                              ? Verdict::undetermined
-                              : (missed.fraction() > 0.5 ? Verdict::agree : Verdict::disagree),
-                          "criterion: more than half of at least 10 avalanches"});
+  section.rows.push_back(
+      {"avalanches that leave the mass unchanged (Fig. 6)", "many small ones",
+       fmt::format("{} of {} avalanches (N_A ≥ 1), {:.0f} %", missed.missed, missed.avalanches,
+                   100 * missed.fraction()),
+       majority(static_cast<int>(missed.missed), static_cast<int>(missed.avalanches)),
+       fmt::format("criterion: the 95 % interval of the share above one half "
+                   "(Wilson), at least {} avalanches",
+                   min_majority_total)});
   section.body = fmt::format(
       "After the first {:.0f} % of each run (the heap filling the platform), {} run(s). The heap "
       "mass is the mass resting on the platform; a drop loses mass when grains leave its "
@@ -229,8 +230,12 @@ FigureSection reproduce_fig7(const ReproduceContext& ctx, const std::vector<std:
       {"avalanche-size exponent m, h(N_A) ~ N_A^m, maximum likelihood", "≈ −1.4",
        fmt::format("{} (x_min = {}, {} avalanches in the tail)", value_pm(-a->fit.alpha, sd, 3),
                    a->fit.xmin, a->fit.n_tail),
-       compare_value(-a->fit.alpha, sd, paper_exponent, paper_exponent_half_digit),
-       "experiments: −2.5 (Held et al.), −2.134 (Bretz et al.)"});
+       static_cast<int>(a->fit.n_tail) < min_tail
+           ? Verdict::undetermined
+           : compare_value(-a->fit.alpha, sd, paper_exponent, paper_exponent_half_digit),
+       fmt::format("at least {} avalanches in the tail to decide; experiments: −2.5 (Held et "
+                   "al.), −2.134 (Bretz et al.)",
+                   min_tail)});
   section.rows.push_back(
       {"the same by least squares on the log-log histogram (the paper's method)", "≈ −1.4",
        a->log_log.ok
@@ -245,11 +250,9 @@ FigureSection reproduce_fig7(const ReproduceContext& ctx, const std::vector<std:
       {"a power law describes the sizes", "\"might follow a power law\"",
        fmt::format("goodness of fit p = {:.2f} ({} synthetic sets)", a->goodness_of_fit.p_value,
                    a->goodness_of_fit.replicates),
-       std::isfinite(a->goodness_of_fit.p_value)
-           ? (a->goodness_of_fit.p_value >= power_law_p_threshold ? Verdict::agree
-                                                                  : Verdict::disagree)
-           : Verdict::undetermined,
-       fmt::format("criterion: not rejected, p ≥ {} (CSN)", power_law_p_threshold)});
+       power_law_not_rejected(a->goodness_of_fit.p_value, static_cast<int>(a->fit.n_tail)),
+       fmt::format("criterion: not rejected, p ≥ {} (CSN), with at least {} values in the tail",
+                   power_law_p_threshold, min_tail)});
   section.body = fmt::format(
       "Avalanche size N_A (grains other than the dropped one displaced by more than the "
       "threshold) of every drop after the first {:.0f} % of each of {} run(s): {} drops, pooled. "
@@ -283,17 +286,16 @@ FigureSection reproduce_fig8(const ReproduceContext& ctx, const std::vector<std:
         FigureId::fig8, heading,
         fmt::format("the fit failed on {} waiting times: {}", waits.size(), a.error().message));
   const auto& alt = a->alternatives;
-  const bool clear =
-      clearly_power_law(a->goodness_of_fit.p_value, alt.versus_exponential.normalized_ratio,
-                        alt.versus_exponential.p_value, alt.versus_lognormal.normalized_ratio,
-                        alt.versus_lognormal.p_value);
   FigureSection section{FigureId::fig8, heading, "", {}};
   section.rows.push_back(
       {"waiting times between avalanches (N_A ≥ 1)", "not clearly a power law", fit_text(*a),
-       std::isfinite(a->goodness_of_fit.p_value) ? (clear ? Verdict::disagree : Verdict::agree)
-                                                 : Verdict::undetermined,
-       "criterion: clearly a power law only if not rejected (p ≥ 0.1) and preferred to both rivals "
-       "(Vuong p < 0.1)"});
+       not_clearly_power_law(a->goodness_of_fit.p_value, alt.versus_exponential.normalized_ratio,
+                             alt.versus_exponential.p_value, alt.versus_lognormal.normalized_ratio,
+                             alt.versus_lognormal.p_value, static_cast<int>(a->fit.n_tail)),
+       fmt::format("criterion: clearly a power law, not reproduced, only if not rejected (p ≥ 0.1) "
+                   "and preferred to both rivals (Vuong p < 0.1); rejected, or beaten by a rival, "
+                   "or not singled out by a tail of at least {} values: reproduced",
+                   min_tail)});
   section.body = fmt::format(
       "Waiting time: drops from one avalanche (N_A ≥ 1) to the next, within each run, after the "
       "first {:.0f} % of each of {} run(s): {} waiting times, pooled.\n\n{}\n\n",

@@ -10,6 +10,7 @@
 #include "analysis/db/shape_fit.hpp"
 #include "analysis/db/slope_ensemble.hpp"
 #include "analysis/reproduce/figure_sections.hpp"
+#include "analysis/reproduce/shape_verdicts.hpp"
 #include "analysis/shape.hpp"
 
 namespace sandpile::reproduce {
@@ -146,43 +147,34 @@ FigureSection reproduce_fig11(const ReproduceContext& ctx,
   const double round_error = round_weight > 0 ? 1 / std::sqrt(round_weight) : std::nan("");
   const db::ShapeFits fits = db::fit_slope_against_shape(points);
 
-  // Where is Φ largest, and is the set at S_m below any other by more than 2σ?
-  const auto peak = std::find_if(points.begin(), points.end(), [](const db::ShapePoint& p) {
-    return std::fabs(p.l_over_r - shape_peak_ratio) < 1e-2;
-  });
+  // The qualitative rows: three-way tests, so that wide errors say undetermined.
+  const auto peak = peak_point(points);
   const auto top = std::max_element(points.begin(), points.end(),
                                     [](auto& a, auto& b) { return a.slope_deg < b.slope_deg; });
-  if (peak == points.end() || top == points.end()) {
+  if (!peak || top == points.end()) {
     section.rows.push_back({"Φ largest at S_m (L/r = 9.657)", "yes", "n/a (no set at S_m)",
                             Verdict::undetermined, ""});
   } else {
-    const Verdict above =
-        exceeds(top->slope_deg, peak->slope_deg, std::hypot(top->error_deg, peak->error_deg));
+    const db::ShapePoint& p = points[*peak];
     section.rows.push_back(
         {"Φ largest at S_m (L/r = 9.657)", "yes",
          fmt::format("Φ(S_m) = {}; largest: L/r = {:g}, {}",
-                     value_pm(peak->slope_deg, peak->error_deg, 2, "°"), top->l_over_r,
+                     value_pm(p.slope_deg, p.error_deg, 2, "°"), top->l_over_r,
                      value_pm(top->slope_deg, top->error_deg, 2, "°")),
-         above == Verdict::agree      ? Verdict::disagree
-         : above == Verdict::disagree ? Verdict::agree
-                                      : above,
-         "criterion: no other shape steeper by more than 2σ"});
-    int inside = 0;
-    for (const auto& p : points) {
-      const bool above_round =
-          !std::isfinite(round_mean) ||
-          exceeds(round_mean, p.slope_deg, std::hypot(round_error, p.error_deg)) != Verdict::agree;
-      const bool below_peak = exceeds(p.slope_deg, peak->slope_deg,
-                                      std::hypot(p.error_deg, peak->error_deg)) != Verdict::agree;
-      inside += above_round && below_peak;
-    }
-    section.rows.push_back({"composite slopes between the round-grain slope and Φ(S_m)", "yes",
-                            fmt::format("{} of {} shapes; round grains {}", inside, points.size(),
-                                        value_pm(round_mean, round_error, 2, "°")),
-                            !std::isfinite(round_mean)                  ? Verdict::undetermined
-                            : inside == static_cast<int>(points.size()) ? Verdict::agree
-                                                                        : Verdict::disagree,
-                            "criterion: every shape, within 2σ"});
+         largest_at_peak(points),
+         "criterion: reproduced if every other shape is flatter by more than 2σ, not reproduced "
+         "if one is steeper by more than 2σ"});
+    const BetweenCount between = between_round_and_peak(points, round_mean, round_error);
+    section.rows.push_back(
+        {"composite slopes between the round-grain slope and Φ(S_m)", "yes",
+         fmt::format("round grains {}; of {} shapes {} steeper than them by more than 2σ, {} "
+                     "flatter, {} steeper than Φ(S_m)",
+                     value_pm(round_mean, round_error, 2, "°"), points.size(), between.above_round,
+                     between.below_round, between.above_peak),
+         between.verdict,
+         "criterion: reproduced if every shape is steeper than the round grains by more than 2σ "
+         "and none steeper than Φ(S_m); not reproduced if one is flatter than the round grains "
+         "or steeper than Φ(S_m) by more than 2σ"});
   }
   section.rows.push_back(
       {"a in Φ = a·S + b, both branches", "≈ 130°", fit_text(fits.combined),
@@ -190,22 +182,16 @@ FigureSection reproduce_fig11(const ReproduceContext& ctx,
        "weights 1/se², scaled by χ²/dof; σ = 95 % half-width / 1.96; 130 read as ± 5"});
   section.rows.push_back({"a in Φ = a·S + b, lower branch (L/r < 9.657)", "≈ 130°",
                           fit_text(fits.lower), fit_verdict(fits.lower), ""});
-  int in_range = 0;
   double low = INFINITY, high = -INFINITY;
-  for (const auto& p : points) {
-    low = std::min(low, p.slope_deg), high = std::max(high, p.slope_deg);
-    const double margin = agreement_sigmas * std::hypot(p.error_deg, 0.5);  // "13°": δ = 0.5°
-    in_range += p.slope_deg >= 13.0 - margin && p.slope_deg <= 23.0 + margin;
-  }
+  for (const auto& p : points) low = std::min(low, p.slope_deg), high = std::max(high, p.slope_deg);
+  const BandCount band = within_band(points, 13.0, 23.0, 0.5);  // "13°": δ = 0.5°
   section.rows.push_back(
       {"mean slope over shapes", "13° … 23°",
-       points.empty() ? "n/a"
-                      : fmt::format("{:.1f}° … {:.1f}° ({} of {} shapes within 2σ of 13–23°)", low,
-                                    high, in_range, points.size()),
-       points.empty()                                ? Verdict::undetermined
-       : in_range == static_cast<int>(points.size()) ? Verdict::agree
-                                                     : Verdict::disagree,
-       "experiment ≈ 25° (Bretz et al.)"});
+       points.empty()
+           ? "n/a"
+           : fmt::format("{:.1f}° … {:.1f}° ({} of {} shapes within 12.5–23.5° at 2σ, {} outside)",
+                         low, high, band.inside, points.size(), band.outside),
+       band.verdict, "experiment ≈ 25° (Bretz et al.)"});
 
   section.body = fmt::format(
       "One point per shape: the mean over seeds of each run's Φ (Eq. 11–13) after the first "

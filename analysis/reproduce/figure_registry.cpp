@@ -13,6 +13,8 @@ std::string_view variant_name(Variant variant) {
   switch (variant) {
     case Variant::full:
       return "full";
+    case Variant::medium:
+      return "medium";
     case Variant::quick:
       return "quick";
     case Variant::ci:
@@ -50,6 +52,8 @@ PileSizes pile_sizes(Variant variant) {
   switch (variant) {
     case Variant::full:
       return {300, 1100, 400, 1800};
+    case Variant::medium:
+      return {300, 1100, 200, 400};
     case Variant::quick:
       return {15, 40, 40, 100};
     case Variant::ci:
@@ -88,6 +92,8 @@ std::filesystem::path study_path(const std::filesystem::path& studies_dir, Varia
   switch (variant) {
     case Variant::full:
       return studies_dir / file;
+    case Variant::medium:
+      return studies_dir / "medium" / file;
     case Variant::quick:
       return studies_dir / "quick" / file;
     case Variant::ci:

@@ -1,6 +1,7 @@
-// Which study files reproduce which figure of the paper, in each of the three variants (the
-// paper's sizes, the quick one, the CI one), and the pile sizes the Fig. 2/3 rows compare. One
-// table, so `sandpile reproduce --only`, the report and the tests agree on what a figure is.
+// Which study files reproduce which figure of the paper, in each of the four variants (the
+// paper's sizes, the medium one sized to decide, the quick one, the CI one), and the pile sizes the
+// Fig. 2/3 rows compare. One table, so `sandpile reproduce --only`, the report and the tests agree
+// on what a figure is.
 #pragma once
 
 #include <filesystem>
@@ -12,8 +13,8 @@
 
 namespace sandpile::reproduce {
 
-enum class Variant { full, quick, ci };
-std::string_view variant_name(Variant variant);  // "full", "quick", "ci"
+enum class Variant { full, medium, quick, ci };
+std::string_view variant_name(Variant variant);  // "full", "medium", "quick", "ci"
 
 enum class FigureId { fig2, fig3, fig5_6, fig7, fig8, fig10, fig11 };
 
@@ -43,7 +44,7 @@ PileSizes pile_sizes(Variant variant);
 analysis::Result<std::vector<FigureId>> parse_figure_list(std::string_view list);
 
 // studies_dir/<variant dir>/file: the full variant's files are in studies_dir itself, the others
-// in quick/ and ci/.
+// in medium/, quick/ and ci/.
 std::filesystem::path study_path(const std::filesystem::path& studies_dir, Variant variant,
                                  std::string_view file);
 

@@ -22,6 +22,13 @@ std::string variant_caveat(Variant variant) {
     case Variant::full:
       return "The paper's sizes: N = 300/1100 composite and 400/1800 round grains, a finite "
              "platform of P = 820 mm.";
+    case Variant::medium:
+      return "**Medium variant: the paper's composite pile sizes (N = 300 and 1100, three "
+             "seeds), round grains to N = 400 (the paper: 1800), Fig. 11 at N = 200 with nine "
+             "shapes and five seeds, and a finite platform of 240 mm (the paper: 820 mm) whose "
+             "steady heap holds a few hundred grains.** It is sized by the power analysis of "
+             "studies/paper/README.md so that each test has a real chance to decide; where it "
+             "still cannot, the row says undetermined.";
     case Variant::quick:
       return "**Quick variant: piles of tens of grains on a platform a few centimetres long, one "
              "to "
@@ -54,6 +61,12 @@ std::string disagreements(const ReportInputs& in) {
           "Rows from the geometry (Fig. 10, Eq. 17) are exact; the others are measured at the "
           "paper's sizes.";
       break;
+    case Variant::medium:
+      why =
+          "Rows from the geometry (Fig. 10, Eq. 17) are exact; the others are measured on the "
+          "medium variant's piles, which match the paper's composite sizes but not its round "
+          "grains (400 against 1800) or its platform (240 mm against 820 mm).";
+      break;
     case Variant::quick:
     case Variant::ci:
       why =
@@ -65,6 +78,21 @@ std::string disagreements(const ReportInputs& in) {
       break;
   }
   return fmt::format("\n### Where we disagree\n\n{}\n\n{}", why, list);
+}
+
+// The rows the data cannot decide, with the numbers that leave them open: "we do not know".
+std::string undetermined(const ReportInputs& in) {
+  std::string list;
+  for (const auto& s : in.sections)
+    for (const auto& r : s.rows)
+      if (r.verdict == Verdict::undetermined)
+        list += fmt::format("- {}: the paper says {}, we find {}{}.\n", r.quantity, r.paper, r.ours,
+                            r.note.empty() ? "" : fmt::format(" ({})", r.note));
+  if (list.empty()) return "";
+  return fmt::format(
+      "\n### What we cannot decide\n\nThese tests have errors too wide, or too little data, to "
+      "tell the paper's claim from its opposite. They are neither reproduced nor refuted.\n\n{}",
+      list);
 }
 
 }  // namespace
@@ -87,8 +115,8 @@ std::string verdict_summary(const std::vector<FigureSection>& sections) {
       disagree += r.verdict == Verdict::disagree;
       open += r.verdict == Verdict::undetermined;
     }
-  return fmt::format("{} rows: {} agree, {} disagree, {} undetermined", rows, agree, disagree,
-                     open);
+  return fmt::format("{} rows: {} reproduced, {} not reproduced, {} undetermined", rows, agree,
+                     disagree, open);
 }
 
 std::string report_markdown(const ReportInputs& in) {
@@ -99,25 +127,32 @@ std::string report_markdown(const ReportInputs& in) {
       "same text).\n\n{}\n\n",
       variant_name(in.variant), in.command, in.database.generic_string(),
       variant_caveat(in.variant));
-  md += fmt::format("Code version of the runs: {}. {}.\n\n",
-                    in.code_versions.empty()
-                        ? "none yet"
-                        : fmt::format("`{}`", fmt::join(in.code_versions, "`, `")),
-                    verdict_summary(in.sections));
+  md += fmt::format(
+      "Model version {} (runs of other model versions in the database are left "
+      "out). Code version of the runs: {}. {}.\n\n",
+      in.model_version.empty() ? "unknown" : in.model_version,
+      in.code_versions.empty() ? "none yet"
+                               : fmt::format("`{}`", fmt::join(in.code_versions, "`, `")),
+      verdict_summary(in.sections));
 
   md +=
       "## Paper against ours (SPEC section 7)\n\n"
       "Agreement: the paper prints bare values, taken to carry half a unit of their last digit "
       "δ (\"≈ 21°\": δ = 0.5°; \"−1.4\": 0.05; \"130\": 5); ours carry their standard error σ. "
-      "A value agrees when |ours − paper| ≤ 2·√(σ² + δ²). Qualitative claims are tested on "
-      "95 % intervals or as the note says. \"n/a\": too little data to decide, or an error so "
-      "large (2σ ≥ |paper value|) that ours could not tell the paper's value from 0.\n\n"
-      "| quantity | paper | ours | agree | criterion, notes |\n|---|---|---|---|---|\n";
+      "A value is reproduced when |ours − paper| ≤ 2·√(σ² + δ²). Qualitative claims are tested "
+      "on 95 % intervals or as the note says, with three answers: reproduced, not reproduced, "
+      "and undetermined when the interval is too wide to tell the claim from its opposite (an "
+      "interval that merely contains the claimed value reproduces nothing); a claim about "
+      "slopes is decided against a difference of 1°, the paper's resolution. A value is "
+      "undetermined too when there is too little data, or an error so large (2σ ≥ |paper "
+      "value|) that ours could not tell the paper's value from 0.\n\n"
+      "| quantity | paper | ours | verdict | criterion, notes |\n|---|---|---|---|---|\n";
   for (const auto& s : in.sections)
     for (const auto& r : s.rows)
       md += fmt::format("| {} | {} | {} | {} | {} |\n", cell(r.quantity), cell(r.paper),
                         cell(r.ours), verdict_text(r.verdict), cell(r.note));
   md += disagreements(in);
+  md += undetermined(in);
 
   md +=
       "\n## Cost of the runs\n\nFrom the database (`runs.wall_s` of the done runs and the "

@@ -20,13 +20,14 @@ struct ReportInputs {
   std::vector<StudyCost> costs;
   double sweep_span_s = 0;
   std::vector<std::string> code_versions;
+  std::string model_version;  // SANDPILE_MODEL_VERSION of the build: only its runs are reported
   std::size_t bootstrap_replicates = 0;
   std::vector<FigureSection> sections;
 };
 
 std::string report_markdown(const ReportInputs& inputs);
 
-// "report: 14 rows, 9 agree, 3 disagree, 2 undetermined".
+// "14 rows: 9 reproduced, 3 not reproduced, 2 undetermined".
 std::string verdict_summary(const std::vector<FigureSection>& sections);
 
 // The report's file name in its directory: REPORT.md, REPORT-quick.md, REPORT-ci.md.

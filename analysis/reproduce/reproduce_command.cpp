@@ -15,12 +15,13 @@
 #include "analysis/reproduce/report_writer.hpp"
 #include "analysis/reproduce/study_runner.hpp"
 #include "engine/scene/scene_error.hpp"
+#include "sweep/study/run_identity.hpp"
 
 namespace sandpile::reproduce {
 namespace {
 
 struct Options {
-  bool quick = false, ci = false, no_run = false, quiet = false;
+  bool quick = false, medium = false, ci = false, no_run = false, quiet = false;
   std::string db, out, only, studies = "studies/paper";
   int threads = 0;
   std::size_t bootstrap = 1000;
@@ -49,6 +50,7 @@ FigureSection section_of(FigureId id, const ReproduceContext& ctx,
 
 std::string command_text(const Options& o, Variant variant) {
   std::string c = "sandpile reproduce";
+  if (variant == Variant::medium) c += " --medium";
   if (variant == Variant::quick) c += " --quick";
   if (variant == Variant::ci) c += " --ci";
   if (!o.only.empty()) c += " --only " + o.only;
@@ -58,8 +60,12 @@ std::string command_text(const Options& o, Variant variant) {
 
 void run(const Options& o) {
   const auto started = std::chrono::steady_clock::now();
-  if (o.quick && o.ci) throw CLI::ValidationError("--quick and --ci", "choose one variant");
-  const Variant variant = o.ci ? Variant::ci : o.quick ? Variant::quick : Variant::full;
+  if (o.quick + o.medium + o.ci > 1)
+    throw CLI::ValidationError("--quick, --medium and --ci", "choose one variant");
+  const Variant variant = o.ci       ? Variant::ci
+                          : o.quick  ? Variant::quick
+                          : o.medium ? Variant::medium
+                                     : Variant::full;
   auto figures = parse_figure_list(o.only);
   if (!figures) {
     fmt::print(stderr, "sandpile reproduce: {}\n", figures.error().message);
@@ -119,6 +125,7 @@ void run(const Options& o) {
   report.command = command_text(o, variant);
   report.database = db;
   report.bootstrap_replicates = o.bootstrap;
+  report.model_version = std::string(sweep::model_version());
   for (FigureId id : *figures) {
     std::vector<std::string> names;
     for (const auto& s : studies)
@@ -161,11 +168,16 @@ void register_reproduce_command(CLI::App& app) {
   auto* quick = cmd->add_flag("--quick", o->quick,
                               "Small piles, few seeds: under 15 minutes on 2 cores; not the "
                               "paper's regime");
+  auto* medium = cmd->add_flag("--medium", o->medium,
+                               "Sized to decide the paper's claims (studies/paper/README.md): "
+                               "about 8 h of 2 cores")
+                     ->excludes(quick);
   cmd->add_flag("--ci", o->ci, "The smallest form, a few minutes: proves the path works")
-      ->excludes(quick);
+      ->excludes(quick)
+      ->excludes(medium);
   cmd->add_option("--db", o->db,
-                  "Result store (default: STUDIES/paper.sqlite, paper-quick.sqlite, "
-                  "paper-ci.sqlite)");
+                  "Result store (default: STUDIES/paper.sqlite, paper-medium.sqlite, "
+                  "paper-quick.sqlite, paper-ci.sqlite)");
   cmd->add_option("--out", o->out, "Directory of the report and its figures (default: STUDIES)");
   cmd->add_option("--threads", o->threads,
                   "Worker threads for runs and bootstraps (default: all "

@@ -41,6 +41,7 @@ if(TARGET sandpile_reproduce)
       reproduce/agreement_test.cpp
       reproduce/figure_registry_test.cpp
       reproduce/report_test.cpp
+      reproduce/shape_verdicts_test.cpp
     LIBS sandpile_reproduce
     LABELS analysis)
 endif()

@@ -29,20 +29,53 @@ TEST(Agreement, AnErrorTooLargeToTellThePaperFromZeroTestsNothing) {
 TEST(Agreement, MissingNumbersAreUndetermined) {
   EXPECT_EQ(compare_value(std::nan(""), 0.1, 21, 0.5), Verdict::undetermined);
   EXPECT_EQ(compare_value(21, std::nan(""), 21, 0.5), Verdict::undetermined);
-  EXPECT_EQ(interval_contains({std::nan(""), 1}, 0), Verdict::undetermined);
+  EXPECT_EQ(negligible({std::nan(""), 1}, 0.1), Verdict::undetermined);
   EXPECT_EQ(exceeds(1, std::nan(""), 0.1), Verdict::undetermined);
 }
 
-TEST(Agreement, IndependenceAndDecreaseAreReadOffTheInterval) {
-  EXPECT_EQ(interval_contains({-0.01, 0.02}, 0), Verdict::agree);
-  EXPECT_EQ(interval_contains({0.001, 0.02}, 0), Verdict::disagree);
-  EXPECT_EQ(interval_below({-0.03, -0.01}, 0), Verdict::agree);
-  EXPECT_EQ(interval_below({-0.03, 0.01}, 0), Verdict::disagree);
+TEST(Agreement, IndependenceNeedsTheWholeIntervalWithinTheMargin) {
+  EXPECT_EQ(negligible({-0.01, 0.02}, 0.05), Verdict::agree);
+  EXPECT_EQ(negligible({0.06, 0.2}, 0.05), Verdict::disagree);
+  EXPECT_EQ(negligible({-0.3, -0.06}, 0.05), Verdict::disagree);
+  EXPECT_EQ(negligible({0.01, 0.2}, 0.05), Verdict::undetermined);  // a trend, of unknown size
+  EXPECT_EQ(negligible({-0.01, 0.02}, std::nan("")), Verdict::undetermined);
 }
 
-TEST(Agreement, ExceedsNeedsMoreThanTwoSigmas) {
+TEST(Agreement, AnIntervalThatAdmitsALargeTrendDoesNotReproduceIndependence) {
+  // The quick report's composite dΦ/dN at 15 → 40 grains: [−0.24, +1.22]°/grain contains 0,
+  // and also trends thirty times the 1° over 25 grains the paper could have seen.
+  EXPECT_EQ(negligible({-0.2405, 1.2161}, slope_resolution_deg / 25), Verdict::undetermined);
+  // The same interval ten times narrower than the margin decides.
+  EXPECT_EQ(negligible({-0.001, 0.002}, slope_resolution_deg / 25), Verdict::agree);
+}
+
+TEST(Agreement, DecreaseIsReadOffTheIntervalAgainstTheMargin) {
+  EXPECT_EQ(decreases({-0.03, -0.01}, 0.005), Verdict::agree);
+  EXPECT_EQ(decreases({-0.004, 0.01}, 0.005), Verdict::disagree);  // flat within the margin
+  EXPECT_EQ(decreases({0.01, 0.03}, 0.005), Verdict::disagree);    // it grows
+  EXPECT_EQ(decreases({-0.26, 0.49}, 1.0 / 60), Verdict::undetermined);
+  EXPECT_EQ(decreases({std::nan(""), 0.1}, 0.005), Verdict::undetermined);
+}
+
+TEST(Agreement, ExceedsHasThreeAnswers) {
   EXPECT_EQ(exceeds(25, 21, 1.0), Verdict::agree);
-  EXPECT_EQ(exceeds(22.5, 21, 1.0), Verdict::disagree);
+  EXPECT_EQ(exceeds(22.5, 21, 1.0), Verdict::undetermined);
+  EXPECT_EQ(exceeds(18, 21, 1.0), Verdict::disagree);  // significantly smaller
+  // With a margin, "not larger by a visible amount" decides too: 21.2 − 21 + 2·0.3 < 1.
+  EXPECT_EQ(exceeds(21.2, 21, 0.3, 1.0), Verdict::disagree);
+  EXPECT_EQ(exceeds(21.2, 21, 0.3, 0.0), Verdict::undetermined);
+  // The quick report's round grains, 24.60 ± 2.65° at N = 40 and 26.86 ± 0.82° at N = 100.
+  EXPECT_EQ(exceeds(24.60, 26.86, std::hypot(2.65, 0.82), 1.0), Verdict::undetermined);
+}
+
+TEST(Agreement, MajorityNeedsTheWholeIntervalOnOneSide) {
+  EXPECT_EQ(majority(80, 100), Verdict::agree);
+  EXPECT_EQ(majority(20, 100), Verdict::disagree);
+  EXPECT_EQ(majority(6, 10), Verdict::undetermined);
+  EXPECT_EQ(majority(1, 7), Verdict::undetermined);  // too few avalanches
+  const auto ci = interval95(1.0, 0.5);
+  EXPECT_NEAR(ci.low, 0.02, 1e-12);
+  EXPECT_NEAR(ci.high, 1.98, 1e-12);
 }
 
 TEST(Agreement, IrregularMeansVaryingTimesOrAmountsOfMassLoss) {
@@ -60,10 +93,24 @@ TEST(Agreement, ClearlyAPowerLawNeedsFitAndBothRivalsBeaten) {
   EXPECT_FALSE(clearly_power_law(std::nan(""), 2.0, 0.01, 1.5, 0.05));
 }
 
+TEST(Agreement, ATailTooShortDecidesNothing) {
+  EXPECT_EQ(power_law_not_rejected(0.48, 15), Verdict::undetermined);
+  EXPECT_EQ(power_law_not_rejected(0.48, 60), Verdict::agree);
+  EXPECT_EQ(power_law_not_rejected(0.01, 60), Verdict::disagree);
+  // Waiting times: 45 values, neither rejected nor beaten: the quick report's "yes" was only the
+  // absence of evidence.
+  EXPECT_EQ(not_clearly_power_law(0.42, 0.30, 0.76, -1.35, 0.18, 45), Verdict::undetermined);
+  EXPECT_EQ(not_clearly_power_law(0.42, 0.30, 0.76, -1.35, 0.18, 400), Verdict::agree);
+  EXPECT_EQ(not_clearly_power_law(0.02, 0.30, 0.76, -1.35, 0.18, 45), Verdict::agree);
+  EXPECT_EQ(not_clearly_power_law(0.42, 0.30, 0.76, -2.5, 0.01, 45), Verdict::agree);
+  EXPECT_EQ(not_clearly_power_law(0.5, 2.0, 0.01, 1.5, 0.05, 45), Verdict::disagree);
+  EXPECT_EQ(not_clearly_power_law(std::nan(""), 2.0, 0.01, 1.5, 0.05, 400), Verdict::undetermined);
+}
+
 TEST(Agreement, VerdictTextsAreTheTableCells) {
-  EXPECT_EQ(verdict_text(Verdict::agree), "yes");
-  EXPECT_EQ(verdict_text(Verdict::disagree), "**no**");
-  EXPECT_EQ(verdict_text(Verdict::undetermined), "n/a");
+  EXPECT_EQ(verdict_text(Verdict::agree), "reproduced");
+  EXPECT_EQ(verdict_text(Verdict::disagree), "**not reproduced**");
+  EXPECT_EQ(verdict_text(Verdict::undetermined), "undetermined");
 }
 
 }  // namespace

@@ -82,7 +82,8 @@ TEST_P(EveryVariant, PileSizesAreWhatTheFilesRunAndSnapshot) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Paper, EveryVariant,
-                         ::testing::Values(Variant::full, Variant::quick, Variant::ci),
+                         ::testing::Values(Variant::full, Variant::medium, Variant::quick,
+                                           Variant::ci),
                          [](const auto& info) { return std::string(variant_name(info.param)); });
 
 }  // namespace

@@ -13,6 +13,7 @@
 #include "../temp_dir.hpp"
 #include "analysis/reproduce/report_writer.hpp"
 #include "sweep/store/sqlite_db.hpp"
+#include "sweep/study/run_identity.hpp"
 
 namespace sandpile::reproduce {
 namespace {
@@ -53,12 +54,16 @@ TEST(Reproduce, TinyReportRegeneratesIdentically) {
   const std::string first = read(out / "REPORT-ci.md");
   ASSERT_EQ(std::system((base + " --no-run").c_str()), 0);
   EXPECT_EQ(read(out / "REPORT-ci.md"), first);
-  EXPECT_NE(first.find("| S(L/r = 4) (Fig. 10) | 0.216 | 0.21639 | yes |"), std::string::npos)
+  EXPECT_NE(first.find("| S(L/r = 4) (Fig. 10) | 0.216 | 0.21639 | reproduced |"),
+            std::string::npos)
       << first;
   EXPECT_NE(first.find("Eq. 17 second branch | 1.5335 (printed formula) | 0.6250 (disk areas) | "
-                       "**no** |"),
+                       "**not reproduced** |"),
             std::string::npos);
   EXPECT_NE(first.find("| `paper-ci-fig11` | "), std::string::npos);
+  EXPECT_NE(first.find(fmt::format("Model version {} (", sweep::model_version())),
+            std::string::npos)
+      << "the report states the model version of its runs";
   EXPECT_NE(first.find("1 / 1 | 0 | 16 |"), std::string::npos) << "runs done, drops";
   EXPECT_TRUE(std::filesystem::exists(out / "figures-ci/fig10-shape-value.png"));
   EXPECT_TRUE(std::filesystem::exists(out / "figures-ci/fig11-slope-vs-shape.png"));
@@ -98,27 +103,46 @@ TEST(Reproduce, UnknownFigureIsRefusedBeforeAnythingRuns) {
   EXPECT_FALSE(std::filesystem::exists(db));
 }
 
+TEST(Reproduce, TwoVariantsAtOnceAreRefused) {
+  analysis::testing::TempDir dir;
+  const auto db = dir.path() / "none.sqlite";
+  const std::string command =
+      fmt::format("'{}' reproduce --medium --quick --studies '{}' --db '{}' -q 2>/dev/null",
+                  SANDPILE_BINARY, SANDPILE_SOURCE_DIR "/studies/paper", db.string());
+  EXPECT_NE(std::system(command.c_str()), 0);
+  EXPECT_FALSE(std::filesystem::exists(db));
+}
+
 TEST(ReportWriter, TableCellsEscapePipesAndCountVerdicts) {
   ReportInputs in;
   in.variant = Variant::quick;
   in.command = "sandpile reproduce --quick";
   in.database = "x.sqlite";
   in.sweep_span_s = 12;
-  in.sections.push_back(
-      {FigureId::fig3,
-       "Fig. 3",
-       "body\n",
-       {{"a|b", "1", "2", Verdict::agree, ""}, {"c", "1", "3", Verdict::disagree, "n"}}});
+  in.sections.push_back({FigureId::fig3,
+                         "Fig. 3",
+                         "body\n",
+                         {{"a|b", "1", "2", Verdict::agree, ""},
+                          {"c", "1", "3", Verdict::disagree, "n"},
+                          {"e", "yes", "4 ± 9", Verdict::undetermined, "wide"}}});
+  in.model_version = "8";
   const std::string md = report_markdown(in);
-  EXPECT_NE(md.find("| a\\|b | 1 | 2 | yes |  |"), std::string::npos) << md;
-  EXPECT_NE(md.find("| c | 1 | 3 | **no** | n |"), std::string::npos);
-  EXPECT_NE(md.find("2 rows: 1 agree, 1 disagree, 0 undetermined"), std::string::npos);
+  EXPECT_NE(md.find("| a\\|b | 1 | 2 | reproduced |  |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| c | 1 | 3 | **not reproduced** | n |"), std::string::npos);
+  EXPECT_NE(md.find("3 rows: 1 reproduced, 1 not reproduced, 1 undetermined"), std::string::npos);
+  EXPECT_NE(md.find("Model version 8 ("), std::string::npos);
+  EXPECT_NE(md.find("### What we cannot decide"), std::string::npos);
+  EXPECT_NE(md.find("- e: the paper says yes, we find 4 ± 9 (wide).\n"), std::string::npos);
   EXPECT_NE(md.find("not the paper's regime"), std::string::npos);
   EXPECT_NE(md.find("### Where we disagree"), std::string::npos);
   EXPECT_NE(md.find("- c: the paper says 1, we find 3 (n).\n"), std::string::npos);
   EXPECT_EQ(report_markdown(in), md);
   EXPECT_EQ(report_file_name(Variant::full), "REPORT.md");
   EXPECT_EQ(figures_dir_name(Variant::ci), "figures-ci");
+  EXPECT_EQ(report_file_name(Variant::medium), "REPORT-medium.md");
+  in.variant = Variant::medium;
+  EXPECT_NE(report_markdown(in).find("# Reproducing Buchholtz & Pöschel (1994), medium variant"),
+            std::string::npos);
 }
 
 }  // namespace
