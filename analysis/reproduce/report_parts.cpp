@@ -44,7 +44,12 @@ StudyRuns done_runs_of(analysis::db::ResultsReader& reader, const std::vector<st
 }
 
 FigureSection missing_section(FigureId id, const std::string& heading, const std::string& why) {
-  return {id, heading, fmt::format("Not reproduced: {}.\n", why), {}};
+  // Its claims are not dropped from the table: they are undetermined until the runs exist.
+  return {id,
+          heading,
+          fmt::format("Not computed: {}.\n", why),
+          {{heading, "(the figure's claims)", fmt::format("no result: {}", why),
+            Verdict::undetermined, "not computed"}}};
 }
 
 double ensemble_error(const analysis::db::EnsembleSlope& s) {

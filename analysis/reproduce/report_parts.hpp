@@ -61,7 +61,7 @@ struct StudyRuns {
 StudyRuns done_runs_of(analysis::db::ResultsReader& reader, const std::vector<std::string>& studies,
                        const std::set<std::string>& run_ids);
 
-// A figure section that could not be computed: its heading and the reason, no rows.
+// A figure section that could not be computed: its heading, the reason, and one undetermined row.
 FigureSection missing_section(FigureId id, const std::string& heading, const std::string& why);
 
 // The error of a set's mean: the larger of the seed standard error and the within-run one. With

@@ -23,7 +23,7 @@ std::string variant_caveat(Variant variant) {
       return "The paper's sizes: N = 300/1100 composite and 400/1800 round grains, a finite "
              "platform of P = 820 mm.";
     case Variant::medium:
-      return "**Medium variant: the paper's composite pile sizes (N = 300 and 1100, three "
+      return "**Medium variant: the paper's composite pile sizes (N = 300 and 1100, five "
              "seeds), round grains to N = 400 (the paper: 1800), Fig. 11 at N = 200 with nine "
              "shapes and five seeds, and a finite platform of 240 mm (the paper: 820 mm) whose "
              "steady heap holds a few hundred grains.** It is sized by the power analysis of "
