@@ -156,6 +156,7 @@ std::string phi_of_n_part(const ReproduceContext& ctx, const analysis::db::Slope
   spec.x_label = "grains in the pile N";
   spec.y_label = "slope Phi(N) [deg]";
   spec.caption = caption + "; error bars: larger of s.e. over seeds and within runs";
+  double largest = 0;
   std::string table =
       "| model | N | seeds | Φ(N) Eq. 13 [deg] | Φ(N) line fit [deg] |\n"
       "|---|---|---|---|---|\n";
@@ -173,8 +174,10 @@ std::string phi_of_n_part(const ReproduceContext& ctx, const analysis::db::Slope
       series.x.push_back(n), series.y.push_back(at.mean);
       series.y_error.push_back(std::isfinite(error) ? error : 0.0);
     }
+    if (!series.x.empty()) largest = std::max(largest, series.x.back());
     spec.points.push_back(std::move(series));
   }
+  if (largest > 0) spec.x_range = std::pair{0.0, 1.05 * largest};  // the last point not on the edge
   return "### Φ(N): the slope at each pile size\n\nEach run's Φ when it held N grains, the mean "
          "of Eq. 11–13 over drops N/2 + 1 … N, averaged over its seeds.\n\n" +
          table + "\n" + ctx.plot(spec, "fig3b-slope-at-n", "Fig. 3b: slope against pile size") +

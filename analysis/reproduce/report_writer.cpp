@@ -36,8 +36,9 @@ std::string variant_caveat(Variant variant) {
              "This is not the paper's regime** (its piles have 300–1800 grains, its platform is "
              "820 mm): small piles are steeper and their avalanches are a few grains, so the "
              "numbers below test the whole path, and say what small piles do, but they do not "
-             "test the paper's values. The full variant (`sandpile reproduce`) runs the "
-             "paper's sizes.";
+             "test the paper's values. The medium variant (`sandpile reproduce --medium`) is "
+             "sized to decide them; the full variant (`sandpile reproduce`) runs the paper's "
+             "sizes.";
     case Variant::ci:
       return "**CI form: the smallest piles that exercise every step, one seed each. "
              "Its numbers prove that the path works and mean nothing about the physics.**";
@@ -73,8 +74,8 @@ std::string disagreements(const ReportInputs& in) {
           "Except the geometry rows (Fig. 10, Eq. 17), which are exact and the same in every "
           "variant, these are measured on piles far smaller than the paper's: small piles are "
           "steeper and noisier, a small platform sheds single grains, and a few seeds give wide "
-          "errors. They are what small piles do, not evidence against the paper; the full "
-          "variant decides.";
+          "errors. They are what small piles do, not evidence against the paper; the medium "
+          "and full variants decide.";
       break;
   }
   return fmt::format("\n### Where we disagree\n\n{}\n\n{}", why, list);
