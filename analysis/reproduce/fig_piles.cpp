@@ -134,19 +134,6 @@ std::string trend_text(const analysis::db::Trend& t) {
                      interval_text(t.ci95, 4));
 }
 
-// The N at which Φ(N) is shown: the paper's range from 50 to 1800 grains, up to the run's size;
-// a variant whose piles are smaller than that gets five even steps instead.
-std::vector<int> phi_of_n_sizes(int grains) {
-  std::vector<int> sizes;
-  for (int n :
-       {50, 100, 150, 200, 300, 400, 500, 600, 700, 800, 900, 1000, 1100, 1200, 1400, 1600, 1800})
-    if (n <= grains) sizes.push_back(n);
-  if (sizes.size() >= 3) return sizes;
-  sizes.clear();
-  for (int k = 1; k <= 5; ++k) sizes.push_back(std::max(2, grains * k / 5));
-  return sizes;
-}
-
 // Φ(N): each run's slope when it had N grains (the mean over drops N/2 + 1 … N), averaged over
 // the seeds, for every model; its own figure and table, apart from the drop-by-drop lines.
 std::string phi_of_n_part(const ReproduceContext& ctx, const analysis::db::SlopeEnsembles& e,

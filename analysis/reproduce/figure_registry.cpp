@@ -62,6 +62,17 @@ PileSizes pile_sizes(Variant variant) {
   return {300, 1100, 400, 1800};
 }
 
+std::vector<int> phi_of_n_sizes(int grains) {
+  std::vector<int> sizes;
+  for (int n :
+       {50, 100, 150, 200, 300, 400, 500, 600, 700, 800, 900, 1000, 1100, 1200, 1400, 1600, 1800})
+    if (n <= grains) sizes.push_back(n);
+  if (sizes.size() >= 3) return sizes;
+  sizes.clear();
+  for (int k = 1; k <= 5; ++k) sizes.push_back(std::max(2, grains * k / 5));
+  return sizes;
+}
+
 analysis::Result<std::vector<FigureId>> parse_figure_list(std::string_view list) {
   std::vector<FigureId> chosen;
   while (!list.empty()) {

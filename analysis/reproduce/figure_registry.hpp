@@ -39,6 +39,11 @@ struct PileSizes {
 };
 PileSizes pile_sizes(Variant variant);
 
+// The pile sizes at which Fig. 3b shows Φ(N) for runs of `grains` drops: the paper's range from
+// 50 to 1800 grains, up to the run's size (50 … 1100 for the medium variant's composite piles);
+// runs smaller than 150 grains get five even steps instead.
+std::vector<int> phi_of_n_sizes(int grains);
+
 // "fig3,fig11" → those figures in the paper's order; an unknown key is an error naming the
 // known ones. An empty list means every figure.
 analysis::Result<std::vector<FigureId>> parse_figure_list(std::string_view list);

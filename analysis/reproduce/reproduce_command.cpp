@@ -166,7 +166,7 @@ void register_reproduce_command(CLI::App& app) {
       "Run the paper's studies (resumable), analyse them and write REPORT.md with figures and "
       "the table of paper against ours (studies/paper/README.md)");
   auto* quick = cmd->add_flag("--quick", o->quick,
-                              "Small piles, few seeds: under 15 minutes on 2 cores; not the "
+                              "Small piles, few seeds: tens of minutes on 2 cores; not the "
                               "paper's regime");
   auto* medium = cmd->add_flag("--medium", o->medium,
                                "Sized to decide the paper's claims (studies/paper/README.md): "

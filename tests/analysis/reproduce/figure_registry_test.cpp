@@ -40,6 +40,16 @@ TEST(FigureRegistry, OnlyListsFiguresInThePapersOrder) {
   EXPECT_NE(bad.error().message.find("fig5-6"), std::string::npos);
 }
 
+TEST(FigureRegistry, PhiOfNRunsFromFiftyToThePileSize) {
+  const auto medium = phi_of_n_sizes(pile_sizes(Variant::medium).composite_large);
+  ASSERT_EQ(medium.size(), 13u);
+  EXPECT_EQ(medium.front(), 50);
+  EXPECT_EQ(medium.back(), 1100);
+  EXPECT_TRUE(std::is_sorted(medium.begin(), medium.end()));
+  EXPECT_EQ(phi_of_n_sizes(400).back(), 400);
+  EXPECT_EQ(phi_of_n_sizes(40), (std::vector<int>{8, 16, 24, 32, 40}));
+}
+
 class EveryVariant : public ::testing::TestWithParam<Variant> {};
 
 TEST_P(EveryVariant, StudiesLoadAndShareTheirRuns) {
