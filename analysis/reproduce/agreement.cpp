@@ -34,7 +34,8 @@ double deviation_in_sigmas(double ours, double sigma, double paper, double paper
 Verdict compare_value(double ours, double sigma, double paper, double paper_half_digit) {
   const double d = deviation_in_sigmas(ours, sigma, paper, paper_half_digit);
   if (std::isnan(d)) return Verdict::undetermined;
-  if (paper != 0 && agreement_sigmas * sigma >= std::fabs(paper)) return Verdict::undetermined;
+  if (paper != 0 && agreement_sigmas * sigma > decisive_fraction * std::fabs(paper))
+    return Verdict::undetermined;
   return std::fabs(d) <= agreement_sigmas ? Verdict::agree : Verdict::disagree;
 }
 

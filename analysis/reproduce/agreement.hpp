@@ -27,8 +27,11 @@ inline constexpr double slope_resolution_deg = 1.0;
 // (ours − paper)/√(σ² + δ²); NaN when ours or σ is not finite.
 double deviation_in_sigmas(double ours, double sigma, double paper, double paper_half_digit);
 // Within agreement_sigmas of the deviation; undetermined when ours or σ is not finite (σ = 0 is
-// allowed: δ alone then sets the scale), and when σ is so large that the test says nothing
-// (agreement_sigmas·σ ≥ |paper|: ours could not tell the paper's value from 0).
+// allowed: δ alone then sets the scale), and when σ is so large that agreement would say little:
+// agreement_sigmas·σ above decisive_fraction of |paper|. 30 % is the precision the issue asks of
+// the shape slope (a ≈ 130 within ±40); a slope of 21° is then decided with σ up to 3.2°, an
+// exponent of −1.4 with σ up to 0.21. Wider errors would let almost any value "agree".
+inline constexpr double decisive_fraction = 0.3;
 Verdict compare_value(double ours, double sigma, double paper, double paper_half_digit);
 
 // "Independent of N", "the same at both sizes": an equivalence test. Reproduced when the whole

@@ -145,8 +145,8 @@ std::string report_markdown(const ReportInputs& in) {
       "and undetermined when the interval is too wide to tell the claim from its opposite (an "
       "interval that merely contains the claimed value reproduces nothing); a claim about "
       "slopes is decided against a difference of 1°, the paper's resolution. A value is "
-      "undetermined too when there is too little data, or an error so large (2σ ≥ |paper "
-      "value|) that ours could not tell the paper's value from 0.\n\n"
+      "undetermined too when there is too little data, or an error so large (2σ above 30 % of "
+      "|paper value|) that agreement would say little.\n\n"
       "| quantity | paper | ours | verdict | criterion, notes |\n|---|---|---|---|---|\n";
   for (const auto& s : in.sections)
     for (const auto& r : s.rows)

@@ -26,6 +26,16 @@ TEST(Agreement, AnErrorTooLargeToTellThePaperFromZeroTestsNothing) {
   EXPECT_EQ(compare_value(-1.2, 0.2, -1.4, 0.05), Verdict::agree);
 }
 
+TEST(Agreement, AWideErrorDoesNotMakeAValueAgree) {
+  // The quick report's Φ at N = 15, 25.28 ± 7.65°: within 2σ of 21°, but 2σ = 15° would admit
+  // almost any slope.
+  EXPECT_EQ(compare_value(25.28, 7.65, 21, 0.5), Verdict::undetermined);
+  EXPECT_EQ(compare_value(21.5, 3.1, 21, 0.5), Verdict::agree);  // 2σ = 6.2° ≤ 30 % of 21°
+  // The shape slope: a 95 % interval of ±40 around a ≈ 130 decides, one of ±126 does not.
+  EXPECT_EQ(compare_value(110, 38.0 / 1.96, 130, 5), Verdict::agree);
+  EXPECT_EQ(compare_value(-14.9, 126.0 / 1.96, 130, 5), Verdict::undetermined);
+}
+
 TEST(Agreement, MissingNumbersAreUndetermined) {
   EXPECT_EQ(compare_value(std::nan(""), 0.1, 21, 0.5), Verdict::undetermined);
   EXPECT_EQ(compare_value(21, std::nan(""), 21, 0.5), Verdict::undetermined);
