@@ -13,6 +13,8 @@ std::string_view variant_name(Variant variant) {
   switch (variant) {
     case Variant::full:
       return "full";
+    case Variant::medium:
+      return "medium";
     case Variant::quick:
       return "quick";
     case Variant::ci:
@@ -50,12 +52,25 @@ PileSizes pile_sizes(Variant variant) {
   switch (variant) {
     case Variant::full:
       return {300, 1100, 400, 1800};
+    case Variant::medium:
+      return {300, 1100, 200, 400};
     case Variant::quick:
       return {15, 40, 40, 100};
     case Variant::ci:
       return {8, 16, 15, 30};
   }
   return {300, 1100, 400, 1800};
+}
+
+std::vector<int> phi_of_n_sizes(int grains) {
+  std::vector<int> sizes;
+  for (int n :
+       {50, 100, 150, 200, 300, 400, 500, 600, 700, 800, 900, 1000, 1100, 1200, 1400, 1600, 1800})
+    if (n <= grains) sizes.push_back(n);
+  if (sizes.size() >= 3) return sizes;
+  sizes.clear();
+  for (int k = 1; k <= 5; ++k) sizes.push_back(std::max(2, grains * k / 5));
+  return sizes;
 }
 
 analysis::Result<std::vector<FigureId>> parse_figure_list(std::string_view list) {
@@ -88,6 +103,8 @@ std::filesystem::path study_path(const std::filesystem::path& studies_dir, Varia
   switch (variant) {
     case Variant::full:
       return studies_dir / file;
+    case Variant::medium:
+      return studies_dir / "medium" / file;
     case Variant::quick:
       return studies_dir / "quick" / file;
     case Variant::ci:

@@ -42,6 +42,7 @@ if(TARGET sandpile_reproduce)
       reproduce/test_agreement.cpp
       reproduce/test_figure_registry.cpp
       reproduce/test_report.cpp
+      reproduce/test_shape_verdicts.cpp
     LIBS sandpile_reproduce
     LABELS analysis)
 endif()
