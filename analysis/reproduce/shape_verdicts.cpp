@@ -3,7 +3,7 @@
 
 #include <cmath>
 
-#include "analysis/shape.hpp"
+#include "engine/state/grain_geometry.hpp"
 
 namespace sandpile::reproduce {
 
@@ -11,7 +11,7 @@ using analysis::db::ShapePoint;
 
 std::optional<std::size_t> peak_point(std::span<const ShapePoint> points) {
   for (std::size_t i = 0; i < points.size(); ++i)
-    if (std::fabs(points[i].l_over_r - analysis::shape_peak_ratio) < 1e-2) return i;
+    if (std::fabs(points[i].l_over_r - shape_peak_ratio) < 1e-2) return i;
   return std::nullopt;
 }
 

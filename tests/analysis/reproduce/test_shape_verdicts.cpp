@@ -1,6 +1,7 @@
 // Fig. 11's qualitative rows on constructed slopes whose answer is known, among them the quick
 // report's numbers, which the old two-way rules passed although they decide nothing.
 #include "analysis/reproduce/shape_verdicts.hpp"
+#include "engine/state/grain_geometry.hpp"
 
 #include <cmath>
 #include <vector>
@@ -13,8 +14,8 @@ namespace {
 using analysis::db::ShapePoint;
 
 ShapePoint at(double l_over_r, double slope, double error) {
-  return {l_over_r, analysis::shape_value(l_over_r), slope, error,
-          analysis::shape_branch(l_over_r)};
+  return {l_over_r, shape_value(l_over_r), slope, error,
+          shape_branch(l_over_r)};
 }
 
 // REPORT-quick.md at model version 4: six shapes of 16 grains, three seeds.
