@@ -15,6 +15,8 @@ inline constexpr int not_confirmed = 5;    // `run` over the cost limit without 
                                            // without --yes: nothing was changed
 // Stopped by SIGINT or SIGTERM after checkpointing: 128 + the signal (130, 143), as shells do.
 inline constexpr int signal_base = 128;
+inline constexpr int interrupted_by_sigint = signal_base + 2;    // SIGINT on every POSIX system
+inline constexpr int interrupted_by_sigterm = signal_base + 15;  // SIGTERM likewise
 
 // One paragraph for --help footers.
 inline constexpr const char* help_text =

@@ -7,7 +7,7 @@
 
 #include <stdexcept>
 
-#include "sweep/cli/run_exit_status.hpp"
+#include "sweep/cli/exit_codes.hpp"
 
 namespace sandpile::cli {
 
@@ -73,10 +73,10 @@ done
 
 std::string exit_status_names() {
   return fmt::format(
-      "# Exit statuses of `sandpile run` (sweep/cli/run_exit_status.hpp).\n"
-      "readonly all_done={} runs_failed={} stopped_int={} stopped_term={}\n",
-      run_exit::all_done, run_exit::runs_failed, run_exit::interrupted_by_sigint,
-      run_exit::interrupted_by_sigterm);
+      "# Exit statuses of `sandpile run` (sweep/cli/exit_codes.hpp).\n"
+      "readonly all_done={} runs_failed={} runs_incomplete={} stopped_int={} stopped_term={}\n",
+      exit_code::ok, exit_code::runs_failed, exit_code::runs_incomplete,
+      exit_code::interrupted_by_sigint, exit_code::interrupted_by_sigterm);
 }
 
 }  // namespace
@@ -115,6 +115,8 @@ std::string array_script(const SlurmLayout& layout, const SubmitJob& job) {
       "  \"$all_done\") echo \"sandpile submit: shard $shard: every run done\" ;;\n"
       "  \"$runs_failed\") echo \"sandpile submit: shard $shard: some runs failed; "
       "sandpile status $db lists them\" ;;\n"
+      "  \"$runs_incomplete\") echo \"sandpile submit: shard $shard: some runs are held by "
+      "another process; sandpile status $db shows which\" ;;\n"
       "  \"$stopped_int\" | \"$stopped_term\")\n"
       "    echo \"sandpile submit: shard $shard stopped before its time limit and "
       "checkpointed; {}\"\n"

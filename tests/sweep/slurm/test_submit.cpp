@@ -11,7 +11,7 @@
 
 #include "scheduler_test_support.hpp"
 #include "slurm_cluster.hpp"
-#include "sweep/cli/run_exit_status.hpp"
+#include "sweep/cli/exit_codes.hpp"
 
 namespace sandpile::slurm::test {
 namespace {
@@ -47,7 +47,7 @@ struct Submit : ::testing::Test {
             {"run", study.string(), "--db", db.string(), "--threads", std::to_string(threads)},
             log),
         log);
-    EXPECT_TRUE(r.exit_code == cli::run_exit::all_done || r.exit_code == cli::run_exit::runs_failed)
+    EXPECT_TRUE(r.exit_code == cli::exit_code::ok || r.exit_code == cli::exit_code::runs_failed)
         << r.output;
     return db;
   }
@@ -175,12 +175,12 @@ TEST_F(Submit, TasksStoppedByTheirTimeLimitFinishWhenSubmittedAgain) {
       }
       // Signalled before the limit, the task checkpoints and ends by itself.
       EXPECT_NE(job.state, "TIMEOUT") << job.id << "\n" << read_logs(dir / "results.slurm/logs");
-      if (job.exit_code == cli::run_exit::interrupted_by_sigint) {
+      if (job.exit_code == cli::exit_code::interrupted_by_sigint) {
         stopped = true;
         // The merge carries the checkpoints of the unfinished runs into the merged store.
         EXPECT_GE(count(db, "SELECT count(*) FROM checkpoints"), 1);
       } else {
-        EXPECT_EQ(job.exit_code, cli::run_exit::all_done) << job.id;
+        EXPECT_EQ(job.exit_code, cli::exit_code::ok) << job.id;
       }
     }
   }
@@ -209,7 +209,7 @@ TEST_F(Submit, AFailedRunIsRecordedFailedAndTheMergeStillHappens) {
     if (job.id == last_jobs[1]) {
       EXPECT_EQ(job.state, "COMPLETED") << "the merge job";
       EXPECT_EQ(job.exit_code, 0);
-    } else if (job.exit_code == cli::run_exit::runs_failed) {
+    } else if (job.exit_code == cli::exit_code::runs_failed) {
       EXPECT_EQ(job.state, "FAILED") << job.id;
       ++failed_tasks;
     }

@@ -7,7 +7,7 @@
 #include <string>
 
 #include "scheduler_test_support.hpp"
-#include "sweep/cli/run_exit_status.hpp"
+#include "sweep/cli/exit_codes.hpp"
 
 namespace sandpile::slurm::test {
 namespace {
@@ -37,9 +37,10 @@ TEST_F(SubmitDryRun, PrintsTheArrayAndMergeScriptsAndSubmitsNothing) {
     EXPECT_NE(r.output.find(line), std::string::npos) << line << " missing from\n" << r.output;
   }
   const std::string statuses =
-      "readonly all_done=" + std::to_string(cli::run_exit::all_done) +
-      " runs_failed=" + std::to_string(cli::run_exit::runs_failed) +
-      " stopped_int=" + std::to_string(cli::run_exit::interrupted_by_sigint);
+      "readonly all_done=" + std::to_string(cli::exit_code::ok) +
+      " runs_failed=" + std::to_string(cli::exit_code::runs_failed) +
+      " runs_incomplete=" + std::to_string(cli::exit_code::runs_incomplete) +
+      " stopped_int=" + std::to_string(cli::exit_code::interrupted_by_sigint);
   EXPECT_NE(r.output.find(statuses), std::string::npos) << r.output;
   EXPECT_FALSE(std::filesystem::exists(db));
   EXPECT_FALSE(std::filesystem::exists(dir / "results.slurm"));
