@@ -178,12 +178,7 @@ void run(const ShapeOptions& o, const AnalyzeIo& io) {
         fit_series(fmt::format("fit, both: a = {:.0f} ± {:.0f}", fits.combined.fit->slope,
                                fits.combined.fit->slope_error),
                    *fits.combined.fit, s_low, s_high));
-  if (!round.empty())
-    spec.lines.push_back({"round grains",
-                          {s_low, s_high},
-                          {round_mean, round_mean},
-                          {round_mean - round_error, round_mean - round_error},
-                          {round_mean + round_error, round_mean + round_error}});
+  if (auto line = round_line(*figure, s_low, s_high)) spec.lines.push_back(*line);
   write_plot_or_fail(spec, plot_prefix(o.db, "shape"), io, "shape", o.db.json);
 }
 

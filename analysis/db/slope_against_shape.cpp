@@ -64,4 +64,14 @@ std::vector<PointSeries> branch_series(const SlopeAgainstShape& figure) {
   return out;
 }
 
+std::optional<LineSeries> round_line(const SlopeAgainstShape& figure, double s_low, double s_high) {
+  const double mean = figure.round_mean_deg, error = figure.round_error_deg;
+  if (!std::isfinite(mean)) return std::nullopt;
+  return LineSeries{"round grains",
+                    {s_low, s_high},
+                    {mean, mean},
+                    {mean - error, mean - error},
+                    {mean + error, mean + error}};
+}
+
 }  // namespace sandpile::analysis::db

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstddef>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -46,5 +47,9 @@ Result<SlopeAgainstShape> slope_against_shape(const SlopeEnsembles& ensembles,
 // The composite points as the figure draws them: one series per branch, lower (L/r <= 9.657)
 // first, with their error bars.
 std::vector<PointSeries> branch_series(const SlopeAgainstShape& figure);
+
+// The round-grain mean as a level line with its error band over s_low <= S <= s_high; none
+// without round-grain sets.
+std::optional<LineSeries> round_line(const SlopeAgainstShape& figure, double s_low, double s_high);
 
 }  // namespace sandpile::analysis::db

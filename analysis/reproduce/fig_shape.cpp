@@ -230,12 +230,7 @@ FigureSection reproduce_fig11(const ReproduceContext& ctx,
       line.x.push_back(s), line.y.push_back(fits.combined.fit->predict(s));
     spec.lines.push_back(line);
   }
-  if (std::isfinite(round_mean))
-    spec.lines.push_back({"round grains",
-                          {s_low, s_high},
-                          {round_mean, round_mean},
-                          {round_mean - round_error, round_mean - round_error},
-                          {round_mean + round_error, round_mean + round_error}});
+  if (auto line = db::round_line(*figure, s_low, s_high)) spec.lines.push_back(*line);
   section.body +=
       ctx.plot(spec, "fig11-slope-vs-shape", "Fig. 11: slope against shape value") + "\n";
   return section;
