@@ -9,10 +9,10 @@
 #include <fmt/format.h>
 #include <gtest/gtest.h>
 
-#include "analysis/discrete_power_law.hpp"
-#include "analysis/replicates.hpp"
 #include "../analyze_cli.hpp"
 #include "../temp_dir.hpp"
+#include "analysis/discrete_power_law.hpp"
+#include "analysis/replicates.hpp"
 
 namespace sandpile::analysis {
 namespace {

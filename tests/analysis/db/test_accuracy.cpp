@@ -9,11 +9,11 @@
 #include <fmt/format.h>
 #include <gtest/gtest.h>
 
+#include "../temp_dir.hpp"
 #include "analysis/db/accuracy_source.hpp"
 #include "analysis/db/accuracy_table.hpp"
 #include "analysis/db/register_db_analyses.hpp"
 #include "sweep/store/result_store.hpp"
-#include "../temp_dir.hpp"
 
 namespace sandpile::analysis::db {
 namespace {

@@ -8,13 +8,13 @@
 #include <fmt/format.h>
 #include <gtest/gtest.h>
 
+#include "../db_cli.hpp"
+#include "../temp_dir.hpp"
 #include "analysis/discrete_power_law.hpp"
 #include "analysis/replicates.hpp"
-#include "../db_cli.hpp"
 #include "engine/state/grain_geometry.hpp"
 #include "sweep/store/query.hpp"
 #include "sweep/store/schema.hpp"
-#include "../temp_dir.hpp"
 
 namespace sandpile::analysis::db {
 namespace {

@@ -11,9 +11,9 @@
 #include <gtest/gtest.h>
 
 #include "../db_cli.hpp"
+#include "../temp_dir.hpp"
 #include "sweep/store/query.hpp"
 #include "sweep/store/schema.hpp"
-#include "../temp_dir.hpp"
 
 namespace sandpile::analysis::db {
 namespace {
