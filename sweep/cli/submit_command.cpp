@@ -151,6 +151,13 @@ void print_dry_run(const std::filesystem::path& script, const std::string& text,
 void submit_mpi(const SubmitOptions& o, const sweep::Study& study, const SlurmLayout& layout) {
   const SubmitJob job = job_for(o, study, 1);
   const std::string text = mpi_script(layout, job);
+  const std::set<std::string> finished = finished_run_ids(layout.db());
+  if (std::all_of(study.runs.begin(), study.runs.end(),
+                  [&](const sweep::RunPlan& run) { return finished.contains(run.id); })) {
+    fmt::print("every run of study '{}' is done or failed in {}; nothing to submit\n", study.name,
+               layout.db().string());
+    return;
+  }
   if (o.dry_run) {
     print_dry_run(layout.mpi_script(), text, "sbatch --parsable " + layout.mpi_script().string());
     return;

@@ -177,8 +177,8 @@ TEST_F(Submit, TasksStoppedByTheirTimeLimitFinishWhenSubmittedAgain) {
       EXPECT_NE(job.state, "TIMEOUT") << job.id << "\n" << read_logs(dir / "results.slurm/logs");
       if (job.exit_code == cli::run_exit::interrupted_by_sigint) {
         stopped = true;
-        // The merge carries the checkpoints of the unfinished runs into the merged store.
-        EXPECT_GE(count(db, "SELECT count(*) FROM checkpoints"), 1);
+        // Merged, the stopped round leaves runs to do (pending, from their checkpoints).
+        EXPECT_LT(count(db, "SELECT count(*) FROM runs WHERE status = 'done'"), 4);
       } else {
         EXPECT_EQ(job.exit_code, cli::run_exit::all_done) << job.id;
       }
