@@ -46,7 +46,7 @@ bool executable_on_path(const std::string& program) {
   return false;
 }
 
-std::string read_text(const std::filesystem::path& path) {
+std::string read_whole_file(const std::filesystem::path& path) {
   std::ifstream in(path);
   return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
 }
@@ -132,7 +132,8 @@ std::vector<JobRecord> SlurmCluster::records(const std::vector<std::string>& ids
 
 std::string SlurmCluster::logs() const {
   return fmt::format("\n--- slurmctld.log\n{}\n--- slurmd.log\n{}",
-                     read_text(folder_ / "slurmctld.log"), read_text(folder_ / "slurmd.log"));
+                     read_whole_file(folder_ / "slurmctld.log"),
+                     read_whole_file(folder_ / "slurmd.log"));
 }
 
 std::vector<std::string> submitted_job_ids(const std::string& submit_output) {
