@@ -116,7 +116,7 @@ void print_text(const Report& r, const CheckOptions& o) {
   for (const std::string& warning : r.estimate.warnings) fmt::print("warning: {}\n", warning);
 }
 
-nlohmann::json totals_json(const Totals& t, const CostRate& rate) {
+nlohmann::ordered_json totals_json(const Totals& t, const CostRate& rate) {
   const WallTime w = wall_time(t.disk_steps_min, t.disk_steps_max, rate);
   return {{"drops", t.drops},
           {"steps_min", t.steps_min},
@@ -128,7 +128,7 @@ nlohmann::json totals_json(const Totals& t, const CostRate& rate) {
 }
 
 void print_json(const Report& r, const CheckOptions& o) {
-  using nlohmann::json;
+  using json = nlohmann::ordered_json;
   json runs = json::array();
   for (std::size_t k = 0; k < r.study.runs.size(); ++k) {
     const auto& run = r.study.runs[k];

@@ -113,9 +113,27 @@ std::int64_t run_counted(SqliteDb& db, std::string_view sql) {
   return db.changes();
 }
 
+// Shards of one study list the same run at each position; another run there means another
+// version of the study under the same name, which a merge must not mix in.
+void refuse_other_versions(SqliteDb& db, const std::filesystem::path& shard) {
+  Statement other = db.prepare(
+      "SELECT s.study, s.position, s.run_id, m.run_id FROM shard.study_runs s JOIN "
+      "main.study_runs m ON m.study = s.study AND m.position = s.position "
+      "WHERE m.run_id != s.run_id ORDER BY s.study, s.position LIMIT 1");
+  if (!other.step()) return;
+  throw_store_error(db.path(),
+                    fmt::format("not merging {}: its study '{}' has run {} at position {} where "
+                                "this file has run {}, another version of the study under the "
+                                "same name; nothing of it was merged (sandpile forget one of "
+                                "them, or run the other version under a new name)",
+                                shard.string(), other.column_text(0), other.column_text(2),
+                                other.column_int(1), other.column_text(3)));
+}
+
 void merge_one(SqliteDb& db, const std::filesystem::path& shard, MergeStats& stats) {
   const Attachment attachment(db, shard);
   Transaction transaction(db);
+  refuse_other_versions(db, shard);
   refuse_conflicts(db, shard);
   constexpr std::string_view rank = "CASE {0} WHEN 'done' THEN 2 WHEN 'failed' THEN 1 ELSE 0 END";
   db.exec(fmt::format(

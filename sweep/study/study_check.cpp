@@ -67,9 +67,12 @@ RunCost estimate_cost(const SceneConfig& scene) {
 
 StudyEstimate validate_study(const Study& study) {
   StudyEstimate estimate;
+  constexpr int shown_warnings = 3;  // a study of a thousand runs needs no thousand lines
+  int tiny_steps = 0;
   for (const RunPlan& run : study.runs) {
     estimate.costs.push_back(estimate_cost(run.scene));
     const double dt = estimate.costs.back().dt_s;
+    if (dt < smallest_sensible_dt_s && ++tiny_steps > shown_warnings) continue;
     if (dt < smallest_sensible_dt_s) {
       estimate.warnings.push_back(fmt::format(
           "{}: run {} ({}): time step {:.3g} s is below {:.0e} s, so one drop takes at least "
@@ -81,6 +84,11 @@ StudyEstimate validate_study(const Study& study) {
                     static_cast<double>(std::max<std::int64_t>(1, run.scene.drop.grains))
               : estimate.costs.back().steps_min));
     }
+  }
+  if (tiny_steps > shown_warnings) {
+    estimate.warnings.push_back(fmt::format("{}: {} more runs with a time step below {:.0e} s",
+                                            study.path, tiny_steps - shown_warnings,
+                                            smallest_sensible_dt_s));
   }
   return estimate;
 }

@@ -11,4 +11,5 @@ sandpile_add_test(test_store
     test_claims.cpp
     test_query.cpp
     test_merge.cpp
+    test_forget.cpp
   LIBS sandpile_store GTest::gmock Threads::Threads)

@@ -190,3 +190,31 @@ TEST(Merge, BadShardsAreRefusedBeforeAnythingIsMerged) {
 
 }  // namespace
 }  // namespace sandpile::store
+
+namespace sandpile::store {
+namespace {
+
+TEST(Merge, AnotherVersionOfAStudyUnderTheSameNameIsRefused) {
+  TempDir dir;
+  const auto out = dir.file("out.sqlite"), other = dir.file("other.sqlite");
+  run_share(out, Shard{0, 1});
+  {
+    // The same name over other runs: the ids of runs 4-7 at positions 0-3.
+    ResultStore store(other);
+    const auto runs = testing::sample_runs(run_count);
+    store.register_study("shape", "[study]\nname = \"shape\"\n", std::span(runs).subspan(4),
+                         fixed_now);
+  }
+  const std::string before = dump(out);
+  try {
+    merge_shards(out, std::vector<std::filesystem::path>{other});
+    ADD_FAILURE() << "merged another version of the study";
+  } catch (const StoreError& e) {
+    EXPECT_THAT(e.what(), HasSubstr("another version of the study"));
+    EXPECT_THAT(e.what(), HasSubstr("other.sqlite"));
+  }
+  EXPECT_EQ(dump(out), before);
+}
+
+}  // namespace
+}  // namespace sandpile::store
