@@ -24,7 +24,7 @@ double DropProgressLine::steady_seconds() {
 std::string DropProgressLine::text(const DropProgress& p) const {
   return fmt::format(
       "drop {}/{}: {:.3f} s of at most {:.3g} s simulated, {} steps, fastest disk {:.3g} cm/s "
-      "(at rest below {:.3g})",
+      "(at rest below {:.3g} cm/s)",
       p.drop, grains_, p.elapsed_s, max_time_s_, p.steps, 100 * p.max_speed_m_s, 100 * rest_m_s_);
 }
 

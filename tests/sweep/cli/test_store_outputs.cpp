@@ -15,7 +15,8 @@ namespace {
 void expect_one_object(const std::string& json) {
   ASSERT_FALSE(json.empty());
   EXPECT_EQ(json.front(), '{') << json;
-  EXPECT_EQ(json.substr(json.find_last_not_of('\n')), "}") << json;
+  EXPECT_EQ(json.substr(json.find_last_not_of('\n')), "}\n")
+      << "the object ends the output: " << json;
 }
 
 TEST(StoreOutputs, RunAndStatusSummariseAsJson) {
