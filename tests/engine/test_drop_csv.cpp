@@ -26,14 +26,18 @@ TEST(DropCsv, FirstLineIsTheHeaderAndNothingElse) {
   EXPECT_NE(header.front(), '#');
   EXPECT_EQ(header.find('\n'), header.size() - 1) << "one line only: " << header;
   std::string names;
-  for (const auto& c : drop_columns) names += (names.empty() ? "" : ",") + std::string(c.name);
+  for (const auto& c : drop_columns) {
+    if (!names.empty()) names += ',';
+    names += c.name;
+  }
   EXPECT_EQ(header, names + "\n");
 }
 
 TEST(DropCsv, EveryColumnWithAUnitNamesItInItsSuffix) {
   for (const auto& c : drop_columns) {
     if (c.unit == "1") continue;  // counts and 0/1 flags
-    const std::string suffix = "_" + std::string(c.unit);
+    std::string suffix = "_";
+    suffix += c.unit;
     ASSERT_GE(c.name.size(), suffix.size()) << c.name;
     EXPECT_EQ(c.name.substr(c.name.size() - suffix.size()), suffix)
         << c.name << " [" << c.unit << "]";
