@@ -34,9 +34,10 @@ double deviation_in_sigmas(double ours, double sigma, double paper, double paper
 Verdict compare_value(double ours, double sigma, double paper, double paper_half_digit) {
   const double d = deviation_in_sigmas(ours, sigma, paper, paper_half_digit);
   if (std::isnan(d)) return Verdict::undetermined;
+  if (std::fabs(d) > agreement_sigmas) return Verdict::disagree;  // however wide, it excludes it
   if (paper != 0 && agreement_sigmas * sigma > decisive_fraction * std::fabs(paper))
     return Verdict::undetermined;
-  return std::fabs(d) <= agreement_sigmas ? Verdict::agree : Verdict::disagree;
+  return Verdict::agree;
 }
 
 Verdict negligible(analysis::Interval ci95, double margin) {

@@ -26,9 +26,10 @@ inline constexpr double slope_resolution_deg = 1.0;
 
 // (ours − paper)/√(σ² + δ²); NaN when ours or σ is not finite.
 double deviation_in_sigmas(double ours, double sigma, double paper, double paper_half_digit);
-// Within agreement_sigmas of the deviation; undetermined when ours or σ is not finite (σ = 0 is
-// allowed: δ alone then sets the scale), and when σ is so large that agreement would say little:
-// agreement_sigmas·σ above decisive_fraction of |paper|. 30 % is the precision the issue asks of
+// Not reproduced when the deviation exceeds agreement_sigmas, however wide σ; reproduced when
+// within it, unless σ is so large that agreement would say little (agreement_sigmas·σ above
+// decisive_fraction of |paper|: undetermined); undetermined when ours or σ is not finite (σ = 0
+// is allowed: δ alone then sets the scale). 30 % is the precision the issue asks of
 // the shape slope (a ≈ 130 within ±40); a slope of 21° is then decided with σ up to 3.2°, an
 // exponent of −1.4 with σ up to 0.21. Wider errors would let almost any value "agree".
 inline constexpr double decisive_fraction = 0.3;

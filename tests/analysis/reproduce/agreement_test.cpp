@@ -33,7 +33,10 @@ TEST(Agreement, AWideErrorDoesNotMakeAValueAgree) {
   EXPECT_EQ(compare_value(21.5, 3.1, 21, 0.5), Verdict::agree);  // 2σ = 6.2° ≤ 30 % of 21°
   // The shape slope: a 95 % interval of ±40 around a ≈ 130 decides, one of ±126 does not.
   EXPECT_EQ(compare_value(110, 38.0 / 1.96, 130, 5), Verdict::agree);
-  EXPECT_EQ(compare_value(-14.9, 126.0 / 1.96, 130, 5), Verdict::undetermined);
+  EXPECT_EQ(compare_value(60, 126.0 / 1.96, 130, 5), Verdict::undetermined);
+  // A wide interval that excludes the paper's value still refutes it: the quick report's
+  // a = −14.9, 95 % [−140.9, 111.1].
+  EXPECT_EQ(compare_value(-14.9, 126.0 / 1.96, 130, 5), Verdict::disagree);
 }
 
 TEST(Agreement, MissingNumbersAreUndetermined) {
