@@ -50,7 +50,9 @@ endif()
 #    that awake grains start); the refresh time after a refresh, off by default.
 # 8: sleeping defaults: the refresh at every fifth drop, and the heap kept awake 50 ms after it
 #    (refresh_time; at N = 1100 version 7 still stored a slope).
-set(SANDPILE_MODEL_VERSION 8)
+# 9: a woken disk starts with no force carried (Verlet's first half-kick applied what its slot
+#    gathered while it slept).
+set(SANDPILE_MODEL_VERSION 9)
 execute_process(COMMAND git describe --always --dirty WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
                 OUTPUT_VARIABLE SANDPILE_GIT_DESCRIBE OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
 if(NOT SANDPILE_GIT_DESCRIBE)

@@ -110,8 +110,13 @@ void SleepState::fall_asleep(std::int32_t k, World& w, Spins* spins, Integrator&
   disk_asleep_[static_cast<std::size_t>(k)] = 1;
 }
 
-void SleepState::wake(std::int32_t k) {
+void SleepState::clear_slots(std::int32_t k, World& w, Spins* spins) {
+  w.disks.force.col(k).setZero();
+  if (spins) spins->torque[k] = 0;
+}
+void SleepState::wake(std::int32_t k, World& w, Spins* spins) {
   disk_asleep_[static_cast<std::size_t>(k)] = 0;
+  clear_slots(k, w, spins);
   awake_disks_.push_back(k);
   woken_disks_.push_back(k);
 }
@@ -141,7 +146,7 @@ void SleepState::on_contact(std::int32_t i, std::int32_t j, const ContactGeometr
   }
 }
 
-bool SleepState::apply_wakes(const World& w) {
+bool SleepState::apply_wakes(World& w, Spins* spins) {
   woken_disks_.clear();
   for (const auto g : wake_) {
     auto& asleep = grain_asleep_[static_cast<std::size_t>(g)];
@@ -151,19 +156,19 @@ bool SleepState::apply_wakes(const World& w) {
     quiet_since_[static_cast<std::size_t>(g)] = -1;
     awake_grains_.push_back(g);
     const auto& gr = w.grains[static_cast<std::size_t>(g)];
-    for (std::int32_t k = gr.first_disk; k < gr.first_disk + gr.disk_count; ++k) wake(k);
+    for (std::int32_t k = gr.first_disk; k < gr.first_disk + gr.disk_count; ++k) wake(k, w, spins);
   }
   wake_.clear();
   return !woken_disks_.empty();
 }
 
-bool SleepState::wake_all(const World& w) {
+bool SleepState::wake_all(World& w, Spins* spins) {
   for (std::size_t g = 0; g < grain_asleep_.size(); ++g)
     if (grain_asleep_[g]) wake_.push_back(static_cast<std::int32_t>(g));
-  return apply_wakes(w);
+  return apply_wakes(w, spins);
 }
 
-bool SleepState::wake_unbalanced(const World& w, double stiffness, bool wall_floor) {
+bool SleepState::wake_unbalanced(World& w, Spins* spins, double stiffness, bool wall_floor) {
   const double b = params_.balance_fraction;
   if (params_.support_fraction <= 0 && b <= 0) return false;
   if (std::find(grain_asleep_.begin(), grain_asleep_.end(), 1) == grain_asleep_.end()) return false;
@@ -222,13 +227,13 @@ bool SleepState::wake_unbalanced(const World& w, double stiffness, bool wall_flo
       if (b > 0) held_[static_cast<std::size_t>(g)] = 1;
     }
   }
-  return apply_wakes(w);
+  return apply_wakes(w, spins);
 }
 
 void SleepState::after_step(World& w, Spins* spins, Integrator& integ, VerletList& neighbors,
                             bool with_platform, std::int64_t step) {
   bool changed = false;
-  if (apply_wakes(w)) {
+  if (apply_wakes(w, spins)) {
     neighbors.add_woken(w, with_platform, woken_disks_, awake_disk_range());
     changed = true;
   }
@@ -239,22 +244,29 @@ void SleepState::after_step(World& w, Spins* spins, Integrator& integ, VerletLis
   if (changed) neighbors.set_fixed_body_masses(w, awake_disk_range());
 }
 
-SleepState::Settle SleepState::settle_check(const World& w, double stiffness, bool wall_floor) {
+SleepState::Settle SleepState::settle_check(World& w, Spins* spins, double stiffness,
+                                            bool wall_floor) {
   // A full settle window after the refresh time, in which its grains fall asleep.
   if (w.time_s < awake_until_) return Settle::wait;
   // The refresh comes first: the grains it sets moving must settle within this drop.
   if (refresh_due_) {
     refresh_due_ = false;
-    if (wake_all(w)) {
+    if (wake_all(w, spins)) {
       stay_awake_until(w.time_s + params_.refresh_time_s);
       return Settle::woken;
     }
   }
-  return wake_unbalanced(w, stiffness, wall_floor) ? Settle::woken : Settle::ok;
+  return wake_unbalanced(w, spins, stiffness, wall_floor) ? Settle::woken : Settle::ok;
 }
 
-void SleepState::restored(const World& w) {
+void SleepState::restored(World& w, Spins* spins) {
   if (params_.sleep_speed_m_s == 0) {
+    for (std::size_t g = 0; g < grain_asleep_.size(); ++g) {
+      if (!grain_asleep_[g]) continue;
+      const auto& gr = w.grains[g];
+      for (std::int32_t k = gr.first_disk; k < gr.first_disk + gr.disk_count; ++k)
+        clear_slots(k, w, spins);
+    }
     std::fill(grain_asleep_.begin(), grain_asleep_.end(), 0);
     std::fill(quiet_since_.begin(), quiet_since_.end(), -1.0);
   }

@@ -48,7 +48,7 @@ class SleepState {
                   const World& w);
   // Wakes the grains hit during this step; returns true if any woke, and woken_disks() then
   // lists their disks (for VerletList::add_woken).
-  bool apply_wakes(const World& w);
+  bool apply_wakes(World& w, Spins* spins);
   const std::vector<std::int32_t>& woken_disks() const { return woken_disks_; }
   // Wakes the sleeping grains that their contacts (other grains, platform, a wall floor at
   // y = 0) do not hold up (support_fraction) or, if balance_fraction is set, leave out of
@@ -60,10 +60,10 @@ class SleepState {
   // lifts off those above; were it to fall asleep again at once, the load would go back and
   // forth between sleeping layers one check at a time, and the drop would not settle before
   // its time cap.
-  bool wake_unbalanced(const World& w, double stiffness, bool wall_floor);
+  bool wake_unbalanced(World& w, Spins* spins, double stiffness, bool wall_floor);
   void release_holds() { std::fill(held_.begin(), held_.end(), 0); }
   // Wakes every sleeping grain (wake_all_every); returns true if any woke.
-  bool wake_all(const World& w);
+  bool wake_all(World& w, Spins* spins);
   // Until this simulated time (s) no grain falls asleep: the refresh_time after a refresh.
   void stay_awake_until(double t_s) { awake_until_ = t_s; }
   double awake_until() const { return awake_until_; }
@@ -84,7 +84,7 @@ class SleepState {
   // When every disk has rested a settle window: ok, or wait (the refresh time runs), or woken
   // (the refresh, or sleepers out of support or balance woke; the awake set changed).
   enum class Settle { ok, wait, woken };
-  Settle settle_check(const World& w, double stiffness, bool wall_floor);
+  Settle settle_check(World& w, Spins* spins, double stiffness, bool wall_floor);
   // The state between drops holds no hold and no pending refresh time: a drop cut off by its
   // cap within the refresh time ends it too.
   void end_drop() {
@@ -100,15 +100,18 @@ class SleepState {
   // After grain_asleep() and quiet_since() were read back. A sleep speed of 0 means nothing
   // may sleep: a state saved with sleeping on continues with every grain awake, which is how
   // the sleeping benchmark compares the two.
-  void restored(const World& w);
+  void restored(World& w, Spins* spins);
   void rebuild_lists(const World& w);
 
  private:
   void wake_request(std::int32_t disk, const World& w);
   // What happens to one disk as its grain falls asleep or wakes. A sleeping disk is at rest and
-  // restarts from rest; its force slot is not written while it sleeps.
+  // restarts from rest: its force and torque slots, which gathered the reactions of the awake
+  // disks touching it while it slept, are cleared as it wakes (Verlet's first half-kick reads
+  // them; studies/sleeping/README.md).
   void fall_asleep(std::int32_t disk, World& w, Spins* spins, Integrator& integ);
-  void wake(std::int32_t disk);
+  void wake(std::int32_t disk, World& w, Spins* spins);
+  static void clear_slots(std::int32_t disk, World& w, Spins* spins);
   // The grain's net force (weight included) and torque within balance_fraction. A disk slower
   // than the sleep speed may still vibrate on its stiff contacts with forces of many
   // weights; frozen at such a moment it would keep them.

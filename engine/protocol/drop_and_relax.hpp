@@ -33,7 +33,8 @@ struct DropAndRelax {
       }
       s.check_energy(budget);
       const double fastest = max_speed(s);
-      if (s.watcher_) s.watcher_({ev.drop, s.world_.time_s - t0, s.steps_ - steps0, fastest, false});
+      if (s.watcher_)
+        s.watcher_({ev.drop, s.world_.time_s - t0, s.steps_ - steps0, fastest, false});
       if (fastest < dp.v_rest_m_s) {
         if (quiet_since < 0) quiet_since = s.world_.time_s;
         if (s.world_.time_s - quiet_since >= dp.settle_window_s) {
@@ -93,8 +94,9 @@ struct DropAndRelax {
   template <class Sim>
   static bool settle_refused(Sim& s) {
     if constexpr (Sim::sleeping) {
-      const auto r = s.sleep_.settle_check(s.world_, s.config_.material.normal_stiffness,
-                                           Sim::Scene::template has<Walls>);
+      const auto r =
+          s.sleep_.settle_check(s.world_, s.spin_ptr(), s.config_.material.normal_stiffness,
+                                Sim::Scene::template has<Walls>);
       if (r == SleepState::Settle::woken) s.neighbors_.invalidate();
       return r != SleepState::Settle::ok;
     }

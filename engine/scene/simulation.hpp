@@ -90,9 +90,7 @@ class Simulation final : public Runner {
   }
   double potential_energy() override { return elastic_energy() + field_energy(0.0); }
 
-  PileSnapshot snapshot() const override {
-    return snapshot_of(world_, spins(), drops_);
-  }
+  PileSnapshot snapshot() const override { return snapshot_of(world_, spins(), drops_); }
   std::size_t memory_bytes() const override { return SimulationState::memory_bytes(*this); }
   std::vector<std::byte> checkpoint() const override { return SimulationState::save(*this); }
   void restore(std::span<const std::byte> state) override { SimulationState::load(*this, state); }

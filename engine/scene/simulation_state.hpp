@@ -31,7 +31,7 @@ struct SimulationState {
     ByteReader in(bytes);
     LoadArchive a(in);
     describe(s, a);
-    if constexpr (Sim::sleeping) s.sleep_.restored(s.world_);
+    if constexpr (Sim::sleeping) s.sleep_.restored(s.world_, s.spin_ptr());
     if (!in.done()) throw std::runtime_error("checkpoint: trailing bytes");
     s.neighbors_.invalidate();
   }

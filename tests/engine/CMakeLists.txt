@@ -12,6 +12,8 @@ sandpile_add_test(test_engine
     test_measure.cpp
     test_drop_csv.cpp
     test_sleeping.cpp
+    test_waking.cpp
+    test_wake_rules.cpp
     test_probe_measures.cpp
     test_effect_list.cpp
     test_grow_pile.cpp

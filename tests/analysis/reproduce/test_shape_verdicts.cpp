@@ -14,8 +14,7 @@ namespace {
 using analysis::db::ShapePoint;
 
 ShapePoint at(double l_over_r, double slope, double error) {
-  return {l_over_r, shape_value(l_over_r), slope, error,
-          shape_branch(l_over_r)};
+  return {l_over_r, shape_value(l_over_r), slope, error, shape_branch(l_over_r)};
 }
 
 // REPORT-quick.md at model version 4: six shapes of 16 grains, three seeds.
