@@ -12,7 +12,7 @@
 namespace sandpile {
 namespace {
 
-SceneConfig pile(unsigned extra) {
+SceneConfig wake_pile(unsigned extra) {
   auto c = test::composite_scene(effect_gravity | effect_platform | extra);
   c.seed = 4;
   c.drop.grains = 12;
@@ -23,7 +23,7 @@ SceneConfig pile(unsigned extra) {
 // never take up its weight. `wake_all_every` wakes the whole heap at the end of every n-th
 // drop, which then falls asleep again after the sleep time (no refresh time).
 SceneConfig rigid_pile(std::int64_t wake_all_every) {
-  auto c = pile(effect_sleeping);
+  auto c = wake_pile(effect_sleeping);
   c.sleep.wake_speed_m_s = c.sleep.leave_speed_m_s = c.sleep.slide_speed_m_s = 10;
   c.sleep.wake_all_every = wake_all_every;
   c.sleep.refresh_time_s = 0;
@@ -50,7 +50,7 @@ TEST(WakeAll, ARefreshLetsTheHeapTakeUpTheLoadsItsSleepersHeld) {
     EXPECT_GE(ev.disk_steps,
               0.9 * c.sleep.sleep_time_s / refreshed->dt() * refreshed->world().disks.size());
   }
-  auto never_asleep = make_runner(pile(0));
+  auto never_asleep = make_runner(wake_pile(0));
   for (int k = 0; k < 12; ++k) never_asleep->drop_one();
   // A settled drop leaves a few grains still creeping below v_rest, sleeping or not (4 of 12
   // without sleeping, 2 refreshed, 9 rigid).
@@ -107,7 +107,7 @@ TEST(WakeAll, ARefreshTimeKeepsTheWholeHeapAwakeThatLong) {
 // restored from the checkpoint after such drops goes on bit for bit as the run that was never
 // interrupted. The drops settle without the refresh time, so their cap falls within it.
 TEST(WakeAll, ADropCappedWithinTheRefreshTimeLeavesNothingOutsideTheCheckpoint) {
-  SceneConfig c = pile(effect_sleeping);
+  SceneConfig c = wake_pile(effect_sleeping);
   c.sleep.wake_all_every = 1;
   c.sleep.refresh_time_s = 10;
   SceneConfig brief = c;
@@ -133,7 +133,7 @@ TEST(WakeAll, ADropCappedWithinTheRefreshTimeLeavesNothingOutsideTheCheckpoint) 
 }
 
 TEST(WakeAll, WakesEverySleeperAndListsItsDisks) {
-  auto run = make_runner(pile(effect_sleeping));
+  auto run = make_runner(wake_pile(effect_sleeping));
   for (int k = 0; k < 4; ++k) run->drop_one();
   World w = run->world();
   SleepState state(SleepParams{}, 9.81);
@@ -153,7 +153,7 @@ TEST(WakeAll, WakesEverySleeperAndListsItsDisks) {
 class WakeRule : public ::testing::Test {
  protected:
   void SetUp() override {
-    auto run = make_runner(pile(effect_sleeping));
+    auto run = make_runner(wake_pile(effect_sleeping));
     for (int k = 0; k < 2; ++k) run->drop_one();
     world_ = run->world();
     state_.grow(world_);
