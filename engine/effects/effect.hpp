@@ -13,6 +13,8 @@
 //   pair_force(geometry, material, PairForce&)
 //                                     a pair law, inlined into every contact (disk, platform
 //                                     disk, wall) in list order
+//   start_forces(ForceContext&)       sets the moving disks' forces to its own (the first term of
+//                                     each sum, and the reset); at most one effect of a scene
 //   add_forces(ForceContext&)         its forces and torques on the moving disks, in list order
 //   add_contact_energy(ctx, double&)  elastic energy of its contacts, J (accumulated in list
 //   add_bond_energy(ctx, double&)     order, contacts first, then bonds)

@@ -13,12 +13,19 @@ namespace sandpile {
 struct Gravity {
   static constexpr std::string_view name = "gravity";
 
-  // −m g ŷ on every moving disk.
+  // Sets each moving disk's force to −m g ŷ: the reset of the force sum and its first term in
+  // one pass over the disks (a separate zeroing pass cost 7 % of a settled bed's step).
   template <class Ctx>
-  static void add_forces(Ctx& ctx) {
+  static void start_forces(Ctx& ctx) {
     auto& d = ctx.world.disks;
     const double g = ctx.config.material.gravity;
-    for_each_disk(ctx.disks, [&](std::int32_t k) { d.force(1, k) -= g * d.mass[k]; });
+    if constexpr (covers_all_disks<decltype(ctx.disks)>) {
+      d.force.row(0).setZero();
+      d.force.row(1) = -g * d.mass.matrix().transpose();
+    } else {
+      for_each_disk(ctx.disks,
+                    [&](std::int32_t k) { d.force.col(k) = Eigen::Vector2d{0, -g * d.mass[k]}; });
+    }
   }
 
   // Σ m g (y − reference_y), J.

@@ -15,13 +15,34 @@
 
 namespace sandpile {
 
+// How many effects of S start the force sum (start_forces) instead of adding to zeroed
+// forces; at most one may.
+template <class S, class Ctx>
+constexpr int force_starters() {
+  int n = 0;
+  S::for_each([&]<class E>() {
+    if constexpr (requires(Ctx& c) { E::start_forces(c); }) ++n;
+  });
+  return n;
+}
+
 // Resets the moving disks' forces (and torques) and adds every effect's forces.
 template <class S, class Ctx>
 void fold_forces(Ctx& ctx) {
+  constexpr int starters = force_starters<S, Ctx>();
+  static_assert(starters <= 1, "two effects start the force sum");
   auto& d = ctx.world.disks;
-  for_each_disk(ctx.disks, [&](std::int32_t k) { d.force.col(k).setZero(); });
-  if constexpr (Ctx::Laws::needs_rotation)
-    for_each_disk(ctx.disks, [&](std::int32_t k) { ctx.spins.torque[k] = 0; });
+  if constexpr (starters == 0)
+    for_each_disk(ctx.disks, [&](std::int32_t k) { d.force.col(k).setZero(); });
+  if constexpr (Ctx::Laws::needs_rotation) {
+    if constexpr (covers_all_disks<decltype(ctx.disks)>)
+      ctx.spins.torque.setZero();
+    else
+      for_each_disk(ctx.disks, [&](std::int32_t k) { ctx.spins.torque[k] = 0; });
+  }
+  S::for_each([&]<class E>() {
+    if constexpr (requires { E::start_forces(ctx); }) E::start_forces(ctx);
+  });
   S::for_each([&]<class E>() {
     if constexpr (requires { E::add_forces(ctx); }) E::add_forces(ctx);
   });

@@ -37,7 +37,7 @@ struct Scene {
 
   // f.template operator()<E>() for each effect, in list order.
   template <class F>
-  static void for_each(F&& f) {
+  static constexpr void for_each(F&& f) {
     (f.template operator()<Effects>(), ...);
   }
 };

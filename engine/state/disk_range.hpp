@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstdint>
+#include <type_traits>
 #include <vector>
 
 namespace sandpile {
@@ -29,6 +30,10 @@ struct AllGrains {
 struct ListedGrains {
   const std::vector<std::int32_t>* list;
 };
+
+// Whether a range is every disk, so that a loop may be written over whole arrays.
+template <class R>
+inline constexpr bool covers_all_disks = std::is_same_v<std::decay_t<R>, AllDisks>;
 
 template <class F>
 inline void for_each_disk(const AllDisks& r, F&& f) {
