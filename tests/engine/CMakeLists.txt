@@ -1,23 +1,25 @@
-# Tests of the engine: collisions, conservation, grains, scenes, steps, guards, measures.
+# Tests of the engine, in folders that mirror engine/: the effects (contact laws, sleeping), the
+# integrators and the step, the measures, the protocol (drops, guards, determinism), scene files
+# and the grain state.
 sandpile_add_test(test_engine
   SOURCES
-    test_collision.cpp
-    test_conservation.cpp
-    test_composite_grain.cpp
-    test_scene_file.cpp
-    test_time_step.cpp
-    test_guards.cpp
-    test_determinism.cpp
-    test_sizes.cpp
-    test_measure.cpp
-    test_drop_csv.cpp
-    test_sleeping.cpp
-    test_waking.cpp
-    test_wake_rules.cpp
-    test_probe_measures.cpp
-    test_effect_list.cpp
-    test_grow_pile.cpp
-    test_slope_lines.cpp
+    effects/test_collision.cpp
+    effects/test_effect_list.cpp
+    effects/test_sleeping.cpp
+    effects/test_wake_rules.cpp
+    effects/test_waking.cpp
+    integrate/test_conservation.cpp
+    integrate/test_time_step.cpp
+    measure/test_drop_csv.cpp
+    measure/test_measure.cpp
+    measure/test_probe_measures.cpp
+    measure/test_slope_lines.cpp
+    protocol/test_determinism.cpp
+    protocol/test_grow_pile.cpp
+    protocol/test_guards.cpp
+    protocol/test_sizes.cpp
+    scene/test_scene_file.cpp
+    state/test_composite_grain.cpp
     state/test_grain_geometry.cpp
   LIBS sandpile_engine
   LABELS engine)

@@ -5,7 +5,7 @@
 #include <cmath>
 
 #include "engine/integrate/time_step.hpp"
-#include "scene_fixtures.hpp"
+#include "tests/engine/scene_fixtures.hpp"
 
 namespace sandpile {
 namespace {

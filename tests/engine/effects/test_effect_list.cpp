@@ -10,7 +10,7 @@
 #include "engine/scene/catalogue.hpp"
 #include "engine/scene/pair_kinds.hpp"
 #include "engine/scene/scene.hpp"
-#include "scene_fixtures.hpp"
+#include "tests/engine/scene_fixtures.hpp"
 
 namespace sandpile {
 namespace {

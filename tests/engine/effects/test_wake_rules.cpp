@@ -7,7 +7,7 @@
 #include "engine/effects/disk_contact.hpp"
 #include "engine/effects/normal_contact.hpp"
 #include "engine/effects/sleep_state.hpp"
-#include "scene_fixtures.hpp"
+#include "tests/engine/scene_fixtures.hpp"
 
 namespace sandpile {
 namespace {

@@ -4,7 +4,7 @@
 #include <gtest/gtest.h>
 
 #include "engine/integrate/gear.hpp"
-#include "scene_fixtures.hpp"
+#include "tests/engine/scene_fixtures.hpp"
 
 namespace sandpile {
 namespace {

@@ -6,7 +6,7 @@
 #include <cmath>
 
 #include "engine/state/rng.hpp"
-#include "scene_fixtures.hpp"
+#include "tests/engine/scene_fixtures.hpp"
 
 namespace sandpile {
 namespace {

@@ -7,7 +7,7 @@
 #include "engine/integrate/time_step.hpp"
 #include "engine/protocol/runner.hpp"
 #include "engine/scene/pair_kinds.hpp"
-#include "scene_fixtures.hpp"
+#include "tests/engine/scene_fixtures.hpp"
 
 namespace sandpile {
 namespace {

@@ -6,7 +6,7 @@
 
 #include "engine/measure/drop_measurement.hpp"
 #include "engine/state/grain_builder.hpp"
-#include "scene_fixtures.hpp"
+#include "tests/engine/scene_fixtures.hpp"
 
 namespace sandpile {
 namespace {

@@ -3,7 +3,7 @@
 
 #include <cstring>
 
-#include "scene_fixtures.hpp"
+#include "tests/engine/scene_fixtures.hpp"
 
 namespace sandpile {
 namespace {

@@ -5,7 +5,7 @@
 #include <vector>
 
 #include "engine/protocol/grow_pile.hpp"
-#include "scene_fixtures.hpp"
+#include "tests/engine/scene_fixtures.hpp"
 
 namespace sandpile {
 namespace {

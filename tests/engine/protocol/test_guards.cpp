@@ -3,7 +3,7 @@
 
 #include "engine/protocol/instability.hpp"
 #include "engine/scene/scene_error.hpp"
-#include "scene_fixtures.hpp"
+#include "tests/engine/scene_fixtures.hpp"
 
 namespace sandpile {
 namespace {

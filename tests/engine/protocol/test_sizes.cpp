@@ -7,7 +7,7 @@
 #include <cmath>
 
 #include "engine/protocol/drop_placement.hpp"
-#include "scene_fixtures.hpp"
+#include "tests/engine/scene_fixtures.hpp"
 
 namespace sandpile {
 namespace {

@@ -4,7 +4,7 @@
 
 #include <cmath>
 
-#include "scene_fixtures.hpp"
+#include "tests/engine/scene_fixtures.hpp"
 
 namespace sandpile {
 namespace {
