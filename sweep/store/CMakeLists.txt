@@ -17,4 +17,5 @@ add_library(sandpile_store STATIC
 # Headers are included as "sweep/store/..." and "engine/measure/...", from the repository root.
 target_include_directories(sandpile_store PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/../..)
 target_compile_features(sandpile_store PUBLIC cxx_std_20)
-target_link_libraries(sandpile_store PUBLIC SQLite::SQLite3 fmt::fmt PRIVATE sandpile_warnings)
+target_link_libraries(sandpile_store PUBLIC SQLite::SQLite3 fmt::fmt nlohmann_json::nlohmann_json
+  PRIVATE sandpile_warnings)

@@ -1,6 +1,6 @@
-// A JSON string literal, for every place that writes JSON: the query output, the canonical
-// parameter text that run ids hash, and the analysis reports. One escaper, so that the three
-// cannot come to disagree on a key or a label.
+// A JSON string literal for the canonical parameter text that run ids hash
+// (sweep/study/canonical_json.hpp), whose bytes must not change with a library's version; every
+// other JSON output goes through nlohmann-json (sweep/store/json_dump.hpp).
 #pragma once
 
 #include <fmt/format.h>

@@ -5,12 +5,10 @@
 #include <fmt/ranges.h>
 
 #include <algorithm>
-#include <cmath>
 #include <iterator>
 #include <ostream>
 #include <utility>
 
-#include "sweep/store/json_string.hpp"
 #include "sweep/store/sqlite_db.hpp"
 #include "sweep/store/statement.hpp"
 
@@ -81,17 +79,23 @@ std::string csv_field(const Value& value) {
   return std::visit(Visitor{}, value);
 }
 
-std::string json_value(const Value& value) {
+Json json_value(const Value& value) {
   struct Visitor {
-    std::string operator()(std::monostate) const { return "null"; }
-    std::string operator()(std::int64_t v) const { return fmt::format("{}", v); }
-    std::string operator()(double v) const {
-      return std::isfinite(v) ? fmt::format("{}", v) : std::string("null");
-    }
-    std::string operator()(const std::vector<std::byte>& v) const { return json_string(hex(v)); }
-    std::string operator()(const std::string& v) const { return json_string(v); }
+    Json operator()(std::monostate) const { return nullptr; }
+    Json operator()(std::int64_t v) const { return v; }
+    Json operator()(double v) const { return v; }  // NaN and infinities dump as null
+    Json operator()(const std::vector<std::byte>& v) const { return hex(v); }
+    Json operator()(const std::string& v) const { return v; }
   };
   return std::visit(Visitor{}, value);
+}
+
+// A repeated column name keeps its first place and its last value, as a JSON reader that meets
+// the key twice would.
+Json json_row(const std::vector<std::string>& columns, const std::vector<Value>& values) {
+  Json row = Json::object();
+  for (std::size_t i = 0; i < values.size(); ++i) row[columns[i]] = json_value(values[i]);
+  return row;
 }
 
 std::string table_cell(const Value& value) {
@@ -143,11 +147,8 @@ class RowWriter {
       print("{}\n", fmt::join(fields, ","));
       return;
     }
-    std::vector<std::string> members;
-    for (std::size_t i = 0; i < values.size(); ++i) {
-      members.push_back(fmt::format("{}: {}", json_string(columns_[i]), json_value(values[i])));
-    }
-    print("{}\n  {{{}}}", rows_++ == 0 ? "" : ",", fmt::join(members, ", "));
+    // One row per line, so that a large result streams and line tools still see rows.
+    print("{}\n  {}", rows_++ == 0 ? "" : ",", dump_json(json_row(columns_, values)));
   }
   void finish() {
     if (format_ == OutputFormat::json) print("{}]\n", rows_ == 0 ? "" : "\n");
@@ -217,6 +218,12 @@ QueryResult run_query(SqliteDb& db, std::string_view sql) {
   QueryResult result{column_names(statement), {}};
   while (statement.step()) result.rows.push_back(row_values(statement));
   return result;
+}
+
+Json json_rows(const QueryResult& result) {
+  Json rows = Json::array();
+  for (const auto& row : result.rows) rows.push_back(json_row(result.columns, row));
+  return rows;
 }
 
 void write_result(const QueryResult& result, OutputFormat format, std::ostream& out) {

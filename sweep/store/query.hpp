@@ -11,6 +11,8 @@
 #include <variant>
 #include <vector>
 
+#include "sweep/store/json_dump.hpp"
+
 namespace sandpile::store {
 
 class SqliteDb;
@@ -37,6 +39,9 @@ QueryResult run_query(SqliteDb& db, std::string_view sql);
 // JSON: an array of objects, NULL and non-finite numbers as null, blobs as hex strings.
 // Numbers in CSV and JSON are the shortest text that reads back to the same double.
 void write_result(const QueryResult& result, OutputFormat format, std::ostream& out);
+
+// The rows as write_result's JSON has them, for a document that holds them among other members.
+Json json_rows(const QueryResult& result);
 
 // run_query + write_result; CSV and JSON are streamed row by row, so a large table never sits
 // in memory.

@@ -1,5 +1,8 @@
 // The canonical text of a parameter set: the run id hashes it, so two tables that say the same
 // thing (keys in any order, 4 or 4.0) must give the same bytes, and different ones never do.
+// Written by hand, unlike the other JSON outputs (nlohmann-json, sweep/store/json_dump.hpp):
+// its number form (shortest round trip, -0 as 0, integers beyond 2^53 in full) and key order
+// are part of every run id, and a general JSON library promises neither across its versions.
 #pragma once
 
 #include <toml++/toml.h>

@@ -10,6 +10,7 @@ sandpile_add_test(test_store
     test_result_store.cpp
     test_claims.cpp
     test_query.cpp
+    test_json_dump.cpp
     test_merge.cpp
     test_forget.cpp
   LIBS sandpile_store GTest::gmock Threads::Threads)

@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 
 #include <sstream>
+#include <string>
+#include <vector>
 
 #include "store_test_support.hpp"
 #include "sweep/store/query.hpp"
@@ -61,10 +63,29 @@ TEST_F(QueryTest, JsonIsAnArrayOfObjects) {
                   "ORDER BY id",
                   OutputFormat::json),
             "[\n"
-            "  {\"id\": \"run-000\", \"seed\": 0, \"platform_length_m\": null, \"b\": \"00ff\"},\n"
-            "  {\"id\": \"run-001\", \"seed\": 1, \"platform_length_m\": 0.5, \"b\": \"00ff\"}\n"
+            "  {\"id\":\"run-000\",\"seed\":0,\"platform_length_m\":null,\"b\":\"00ff\"},\n"
+            "  {\"id\":\"run-001\",\"seed\":1,\"platform_length_m\":0.5,\"b\":\"00ff\"}\n"
             "]\n");
   EXPECT_EQ(query("SELECT 1 WHERE 0", OutputFormat::json), "[]\n");
+}
+
+TEST_F(QueryTest, JsonEscapesTextAndWritesInfinityAsNull) {
+  // SQLite reads 1e999 as +inf; a JSON reader would choke on a bare inf.
+  const std::string json = query(
+      "SELECT name, 'a \"q\" \\ b' || char(10) || 'é' AS text, 1e999 AS big, -1e999 AS small, "
+      "0.1 AS x, 2.0 AS two FROM studies",
+      OutputFormat::json);
+  const Json rows = Json::parse(json);
+  ASSERT_EQ(rows.size(), 1u) << json;
+  EXPECT_EQ(rows[0]["name"], "shape");
+  EXPECT_EQ(rows[0]["text"], "a \"q\" \\ b\né");
+  EXPECT_TRUE(rows[0]["big"].is_null()) << json;
+  EXPECT_TRUE(rows[0]["small"].is_null()) << json;
+  EXPECT_EQ(rows[0]["x"].get<double>(), 0.1);
+  EXPECT_EQ(rows[0]["two"].get<double>(), 2.0);
+  std::vector<std::string> keys;
+  for (auto it = rows[0].begin(); it != rows[0].end(); ++it) keys.push_back(it.key());
+  EXPECT_EQ(keys, (std::vector<std::string>{"name", "text", "big", "small", "x", "two"}));
 }
 
 TEST_F(QueryTest, CsvNumbersReadBackExactly) {
