@@ -8,7 +8,6 @@
 #include <CLI/CLI.hpp>
 #include <cstdio>
 #include <memory>
-#include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
 #include <vector>
@@ -16,6 +15,7 @@
 #include "sweep/cli/commands.hpp"
 #include "sweep/cli/cost_rate.hpp"
 #include "sweep/scheduler/progress.hpp"
+#include "sweep/store/json_dump.hpp"
 #include "sweep/study/study.hpp"
 #include "sweep/study/study_check.hpp"
 
@@ -116,7 +116,7 @@ void print_text(const Report& r, const CheckOptions& o) {
   for (const std::string& warning : r.estimate.warnings) fmt::print("warning: {}\n", warning);
 }
 
-nlohmann::ordered_json totals_json(const Totals& t, const CostRate& rate) {
+store::Json totals_json(const Totals& t, const CostRate& rate) {
   const WallTime w = wall_time(t.disk_steps_min, t.disk_steps_max, rate);
   return {{"drops", t.drops},
           {"steps_min", t.steps_min},
@@ -128,7 +128,7 @@ nlohmann::ordered_json totals_json(const Totals& t, const CostRate& rate) {
 }
 
 void print_json(const Report& r, const CheckOptions& o) {
-  using json = nlohmann::ordered_json;
+  using json = store::Json;
   json runs = json::array();
   for (std::size_t k = 0; k < r.study.runs.size(); ++k) {
     const auto& run = r.study.runs[k];
@@ -162,7 +162,7 @@ void print_json(const Report& r, const CheckOptions& o) {
        {{"all", totals_json(r.all, r.rate)}, {"not_done", totals_json(r.remaining, r.rate)}}},
       {"disk_steps_per_s", {{"value", r.rate.disk_steps_per_s}, {"source", r.rate.source}}},
       {"warnings", r.estimate.warnings}};
-  fmt::print("{}\n", report.dump());
+  fmt::print("{}\n", store::dump_json(report));
 }
 
 void run_check(const CheckOptions& o) {

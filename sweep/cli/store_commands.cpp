@@ -9,7 +9,6 @@
 #include <iostream>
 #include <memory>
 #include <optional>
-#include <sstream>
 #include <string>
 #include <vector>
 
@@ -22,7 +21,7 @@
 #include "sweep/cli/resolve_run.hpp"
 #include "sweep/cli/shard_progress.hpp"
 #include "sweep/cli/summary_json.hpp"
-#include "sweep/store/json_string.hpp"
+#include "sweep/store/json_dump.hpp"
 #include "sweep/store/merge.hpp"
 #include "sweep/store/query.hpp"
 #include "sweep/store/schema.hpp"
@@ -56,21 +55,15 @@ StoreStatus read_status(store::SqliteDb& db) {
               "AS checkpoint_drop FROM runs WHERE status = 'running' ORDER BY study, id")};
 }
 
-std::string json_rows(const store::QueryResult& result) {
-  std::ostringstream text;
-  store::write_result(result, store::OutputFormat::json, text);
-  std::string rows = text.str();
-  while (!rows.empty() && rows.back() == '\n') rows.pop_back();
-  return rows;
-}
-
 // {"store": path, "studies": [study_progress rows], "failed_runs": [...], "running_runs": [...]}
 void status_json(const std::string& path) {
   store::SqliteDb db = store::open_store_read_only(path);
   const StoreStatus s = read_status(db);
-  fmt::print("{{\"store\": {},\n\"studies\": {},\n\"failed_runs\": {},\n\"running_runs\": {}}}\n",
-             store::json_string(path), json_rows(s.studies), json_rows(s.failed),
-             json_rows(s.running));
+  const store::Json status = {{"store", path},
+                              {"studies", store::json_rows(s.studies)},
+                              {"failed_runs", store::json_rows(s.failed)},
+                              {"running_runs", store::json_rows(s.running)}};
+  fmt::print("{}\n", store::dump_json(status, 2));
 }
 
 void status(const std::string& path) {

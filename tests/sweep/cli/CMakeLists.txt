@@ -6,7 +6,7 @@ sandpile_add_test(test_cli
     test_simulate_outputs.cpp
     test_store_outputs.cpp
     test_terminal_output.cpp
-  LIBS sandpile_cli
+  LIBS sandpile_cli nlohmann_json::nlohmann_json
   LABELS sweep)
 add_dependencies(test_cli sandpile)
 # README's Python snippet, run on real outputs with the standard library (.ci/packages.txt
