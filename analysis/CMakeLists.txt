@@ -26,4 +26,4 @@ add_library(sandpile_analysis STATIC
 target_include_directories(sandpile_analysis PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(sandpile_analysis
   PUBLIC sandpile_engine GSL::gsl Eigen3::Eigen fmt::fmt Threads::Threads CLI11::CLI11
-  PRIVATE sandpile_warnings)
+  PRIVATE nlohmann_json::nlohmann_json sandpile_warnings)

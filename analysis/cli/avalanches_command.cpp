@@ -12,10 +12,10 @@
 #include <fmt/format.h>
 
 #include "analysis/cli/analyze_subcommands.hpp"
-#include "analysis/cli/json_text.hpp"
 #include "analysis/integer_series_file.hpp"
 #include "analysis/power_law_report.hpp"
 #include "analysis/waiting_times.hpp"
+#include "sweep/store/json_dump.hpp"
 
 namespace sandpile::analysis::cli {
 namespace {
@@ -34,52 +34,50 @@ struct AvalancheOptions {
   double bins_per_decade = 5.0;
 };
 
-using JsonFields = std::vector<std::pair<std::string, std::string>>;
+using store::Json;
 
-JsonFields report_fields(const AvalancheOptions& o, const std::string& quantity,
-                         const PowerLawAnalysis& a) {
+Json report_fields(const AvalancheOptions& o, const std::string& quantity,
+                   const PowerLawAnalysis& a) {
   const auto& f = a.fit;
   const auto& alt = a.alternatives;
+  const double no_fit = std::nan("");
   return {
-      {"quantity", json_string(quantity)},
-      {"n", json_number(f.n)},
-      {"alpha", json_number(f.alpha)},
-      {"xmin", json_number(f.xmin)},
-      {"sigma", json_number(f.sigma)},
-      {"n_tail", json_number(f.n_tail)},
-      {"ks_distance", json_number(f.ks_distance)},
-      {"xmin_candidates", json_number(static_cast<std::int64_t>(f.candidates))},
-      {"gof_p", json_number(a.goodness_of_fit.p_value)},
-      {"gof_replicates", json_number(static_cast<std::int64_t>(a.goodness_of_fit.replicates))},
-      {"lr_exponential", json_number(alt.versus_exponential.normalized_ratio)},
-      {"p_exponential", json_number(alt.versus_exponential.p_value)},
-      {"log_ratio_exponential", json_number(alt.versus_exponential.log_ratio)},
-      {"exponential_rate", json_number(alt.exponential.rate)},
-      {"lr_lognormal", json_number(alt.versus_lognormal.normalized_ratio)},
-      {"p_lognormal", json_number(alt.versus_lognormal.p_value)},
-      {"log_ratio_lognormal", json_number(alt.versus_lognormal.log_ratio)},
-      {"lognormal_mu", json_number(alt.lognormal.mu())},
-      {"lognormal_sigma", json_number(alt.lognormal.sigma())},
-      {"lognormal_converged", alt.lognormal.converged ? "true" : "false"},
-      {"bootstrap_replicates", json_number(static_cast<std::int64_t>(o.bootstrap))},
-      {"bootstrap_failed", json_number(static_cast<std::int64_t>(a.bootstrap.failed))},
-      {"alpha_bootstrap_sd", json_number(a.bootstrap.alpha_sd)},
-      {"xmin_bootstrap_sd", json_number(a.bootstrap.xmin_sd)},
-      {"n_tail_bootstrap_sd", json_number(a.bootstrap.n_tail_sd)},
-      {"seed", fmt::format("{}", o.seed)},
-      {"loglog_slope", json_number(a.log_log.ok ? a.log_log.slope : std::nan(""))},
-      {"loglog_slope_error", json_number(a.log_log.ok ? a.log_log.slope_error : std::nan(""))},
-      {"bins_per_decade", json_number(o.bins_per_decade)},
+      {"quantity", quantity},
+      {"n", f.n},
+      {"alpha", f.alpha},
+      {"xmin", f.xmin},
+      {"sigma", f.sigma},
+      {"n_tail", f.n_tail},
+      {"ks_distance", f.ks_distance},
+      {"xmin_candidates", f.candidates},
+      {"gof_p", a.goodness_of_fit.p_value},
+      {"gof_replicates", a.goodness_of_fit.replicates},
+      {"lr_exponential", alt.versus_exponential.normalized_ratio},
+      {"p_exponential", alt.versus_exponential.p_value},
+      {"log_ratio_exponential", alt.versus_exponential.log_ratio},
+      {"exponential_rate", alt.exponential.rate},
+      {"lr_lognormal", alt.versus_lognormal.normalized_ratio},
+      {"p_lognormal", alt.versus_lognormal.p_value},
+      {"log_ratio_lognormal", alt.versus_lognormal.log_ratio},
+      {"lognormal_mu", alt.lognormal.mu()},
+      {"lognormal_sigma", alt.lognormal.sigma()},
+      {"lognormal_converged", alt.lognormal.converged},
+      {"bootstrap_replicates", o.bootstrap},
+      {"bootstrap_failed", a.bootstrap.failed},
+      {"alpha_bootstrap_sd", a.bootstrap.alpha_sd},
+      {"xmin_bootstrap_sd", a.bootstrap.xmin_sd},
+      {"n_tail_bootstrap_sd", a.bootstrap.n_tail_sd},
+      {"seed", o.seed},
+      {"loglog_slope", a.log_log.ok ? a.log_log.slope : no_fit},
+      {"loglog_slope_error", a.log_log.ok ? a.log_log.slope_error : no_fit},
+      {"bins_per_decade", o.bins_per_decade},
   };
 }
 
-void print_json(std::FILE* out, const std::string& source, JsonFields fields) {
-  fields.insert(fields.begin(), {"input", json_string(source)});
-  fmt::print(out, "{{\n");
-  for (std::size_t i = 0; i < fields.size(); ++i)
-    fmt::print(out, "  {}: {}{}\n", json_string(fields[i].first), fields[i].second,
-               i + 1 < fields.size() ? "," : "");
-  fmt::print(out, "}}\n");
+void print_json(std::FILE* out, const std::string& source, const Json& fields) {
+  Json report = {{"input", source}};
+  for (const auto& [key, value] : fields.items()) report[key] = value;
+  fmt::print(out, "{}\n", store::dump_json(report, 2));
 }
 
 void print_table(std::FILE* out, const AvalancheOptions& o, const std::string& source,
@@ -158,12 +156,14 @@ Sample load_sample(const AvalancheOptions& o, const AnalyzeIo& io) {
 
 // The options that change the numbers: the key of the analyses row, with the runs.
 std::string options_json(const AvalancheOptions& o, const Sample& s) {
-  return fmt::format(
-      "{{\"bins_per_decade\":{},\"bootstrap\":{},\"query\":{},\"seed\":{},\"waiting_threshold\":{},"
-      "\"xmin\":{}}}",
-      json_number(o.bins_per_decade), o.bootstrap, s.query_json, o.seed,
-      o.waiting_threshold ? json_number(*o.waiting_threshold) : "null",
-      o.xmin ? json_number(*o.xmin) : "null");
+  const Json options = {
+      {"bins_per_decade", o.bins_per_decade},
+      {"bootstrap", o.bootstrap},
+      {"query", Json::parse(s.query_json)},
+      {"seed", o.seed},
+      {"waiting_threshold", o.waiting_threshold ? Json(*o.waiting_threshold) : Json(nullptr)},
+      {"xmin", o.xmin ? Json(*o.xmin) : Json(nullptr)}};
+  return store::dump_json(options);
 }
 
 void run(const AvalancheOptions& o, const AnalyzeIo& io) {
@@ -176,13 +176,12 @@ void run(const AvalancheOptions& o, const AnalyzeIo& io) {
   auto analysis = analyse_power_law(sample.values, options);
   if (!analysis)
     fail(io, "avalanches", {fmt::format("{}: {}", sample.source, analysis.error().message)});
-  const JsonFields fields = report_fields(o, sample.quantity, *analysis);
+  const Json fields = report_fields(o, sample.quantity, *analysis);
   if (from_db) {
-    std::string result = "{";
-    for (const auto& [key, value] : fields) result += json_string(key) + ":" + value + ",";
-    result += fmt::format("\"runs\":{}}}", sample.run_ids.size());
+    Json result = fields;
+    result["runs"] = sample.run_ids.size();
     auto saved = io.database.save(o.query.database, "avalanches", options_json(o, sample),
-                                  sample.run_ids, result);
+                                  sample.run_ids, store::dump_json(result));
     if (!saved) fail(io, "avalanches", saved.error());
   }
   if (o.json)

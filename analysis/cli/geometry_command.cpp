@@ -8,9 +8,9 @@
 #include <fmt/format.h>
 
 #include "analysis/cli/analyze_subcommands.hpp"
-#include "analysis/cli/json_text.hpp"
 #include "analysis/plot.hpp"
 #include "engine/state/grain_geometry.hpp"
+#include "sweep/store/json_dump.hpp"
 
 namespace sandpile::analysis::cli {
 namespace {
@@ -56,20 +56,19 @@ void run(const GeometryOptions& o, const AnalyzeIo& io) {
          {fmt::format("need --step > 0 and --max-ratio >= 2, got {} and {}", o.step, o.max_ratio)});
   const auto table = rows(o);
   if (o.json) {
-    fmt::print(io.out, "{{\n  \"peak_ratio\": {},\n  \"peak_shape\": {},\n",
-               json_number(shape_peak_ratio), json_number(shape_peak_value()));
-    fmt::print(io.out, "  \"reference_ratio\": {},\n  \"points\": [\n",
-               json_number(o.reference_ratio));
-    for (std::size_t i = 0; i < table.size(); ++i) {
-      const auto& r = table[i];
-      fmt::print(io.out,
-                 "    {{\"ratio\": {}, \"shape\": {}, \"branch\": \"{}\", \"r_min\": {}, "
-                 "\"r_max\": {}, \"density_ratio\": {}}}{}\n",
-                 json_number(r.ratio), json_number(r.shape), name(r.branch), json_number(r.r_min),
-                 json_number(r.r_max), json_number(r.density_ratio),
-                 i + 1 < table.size() ? "," : "");
-    }
-    fmt::print(io.out, "  ]\n}}\n");
+    store::Json points = store::Json::array();
+    for (const auto& r : table)
+      points.push_back({{"ratio", r.ratio},
+                        {"shape", r.shape},
+                        {"branch", name(r.branch)},
+                        {"r_min", r.r_min},
+                        {"r_max", r.r_max},
+                        {"density_ratio", r.density_ratio}});
+    const store::Json report = {{"peak_ratio", shape_peak_ratio},
+                                {"peak_shape", shape_peak_value()},
+                                {"reference_ratio", o.reference_ratio},
+                                {"points", points}};
+    fmt::print(io.out, "{}\n", store::dump_json(report, 2));
   } else {
     fmt::print(io.out, "Shape value S = 1 − R_min/R_max against L/r (Eq. 14–16, Fig. 10)\n");
     fmt::print(io.out, "peak S_m = {:.6f} at L/r = {:.6f}; ρ/ρ0 keeps the mass of L/r = {}\n",

@@ -16,7 +16,7 @@
 #include "analysis/db/accuracy_table.hpp"
 #include "analysis/db/db_command.hpp"
 #include "analysis/db/db_subcommands.hpp"
-#include "analysis/db/json_object.hpp"
+#include "sweep/store/json_dump.hpp"
 
 namespace sandpile::analysis::db {
 namespace {
@@ -36,47 +36,41 @@ std::string value(double v, const char* format = "{:.3e}") {
   return std::isfinite(v) ? fmt::format(fmt::runtime(format), v) : std::string("-");
 }
 
-std::string row_json(const AccuracyRow& r, const std::vector<AccuracyRun>& runs) {
+using store::Json;
+
+Json row_json(const AccuracyRow& r, const std::vector<AccuracyRun>& runs) {
   std::vector<std::string> ids;
   for (std::size_t i : r.runs) ids.push_back(runs[i].id);
-  return JsonObject()
-      .text("integrator", r.settings.integrator)
-      .number("contact_steps", r.settings.contact_steps)
-      .boolean("dt_capped", r.settings.capped)
-      .text("settings", r.settings.overrides)
-      .boolean("reference", r.reference)
-      .raw("runs", json_string_array(ids))
-      .number("restitution_error", r.restitution_error)
-      .number("energy_drift", r.energy_drift)
-      .number("trajectory_error_m", r.trajectory_error_m)
-      .number("slope_deg", r.slope_deg)
-      .number("slope_seed_sd_deg", r.slope_seed_sd_deg)
-      .number("slope_diff_deg", r.slope_diff_deg)
-      .number("slope_diff_sem_deg", r.slope_diff_sem_deg)
-      .number("slope_rms_diff_deg", r.slope_rms_diff_deg)
-      .number("steps", r.steps)
-      .number("wall_s", r.wall_s)
-      .number("cpu_s", r.cpu_s)
-      .str();
+  return {{"integrator", r.settings.integrator},
+          {"contact_steps", r.settings.contact_steps},
+          {"dt_capped", r.settings.capped},
+          {"settings", r.settings.overrides},
+          {"reference", r.reference},
+          {"runs", ids},
+          {"restitution_error", r.restitution_error},
+          {"energy_drift", r.energy_drift},
+          {"trajectory_error_m", r.trajectory_error_m},
+          {"slope_deg", r.slope_deg},
+          {"slope_seed_sd_deg", r.slope_seed_sd_deg},
+          {"slope_diff_deg", r.slope_diff_deg},
+          {"slope_diff_sem_deg", r.slope_diff_sem_deg},
+          {"slope_rms_diff_deg", r.slope_rms_diff_deg},
+          {"steps", r.steps},
+          {"wall_s", r.wall_s},
+          {"cpu_s", r.cpu_s}};
 }
 
-std::string result_json(const AccuracyTable& t, const std::vector<AccuracyRun>& runs) {
-  std::vector<std::string> families;
+Json result_json(const AccuracyTable& t, const std::vector<AccuracyRun>& runs) {
+  Json families = Json::array();
   for (const AccuracyFamily& f : t.families) {
-    std::vector<std::string> rows;
+    Json rows = Json::array();
     for (std::size_t r : f.rows) rows.push_back(row_json(t.rows[r], runs));
-    families.push_back(JsonObject()
-                           .text("description", f.description)
-                           .text("kind", to_string(f.kind))
-                           .boolean("step_sweep", f.step_sweep)
-                           .raw("rows", json_array(rows))
-                           .str());
+    families.push_back({{"description", f.description},
+                        {"kind", to_string(f.kind)},
+                        {"step_sweep", f.step_sweep},
+                        {"rows", rows}});
   }
-  return JsonObject()
-      .text("reference_rule", reference_rule)
-      .raw("families", json_array(families))
-      .raw("notes", json_string_array(t.notes))
-      .str();
+  return {{"reference_rule", reference_rule}, {"families", families}, {"notes", t.notes}};
 }
 
 void print_probe_family(std::FILE* out, const AccuracyTable& t, const AccuracyFamily& f) {

@@ -4,7 +4,7 @@
 #include <fmt/format.h>
 #include <unistd.h>
 
-#include "analysis/db/json_object.hpp"
+#include "sweep/store/json_dump.hpp"
 #include "sweep/store/read_only_location.hpp"
 #include "sweep/store/result_store.hpp"
 #include "sweep/store/schema.hpp"
@@ -29,7 +29,7 @@ Result<SaveOutcome> save_analysis_result(const std::filesystem::path& database,
                                          const AnalysisIdentity& identity,
                                          const std::string& result_json) {
   const std::string key = analysis_key(identity);
-  const std::string run_ids = json_string_array(identity.run_ids);
+  const std::string run_ids = store::dump_json(store::Json(identity.run_ids));
   try {
     {
       store::SqliteDb reader = store::open_store_read_only(database);

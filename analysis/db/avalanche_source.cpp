@@ -10,8 +10,8 @@
 
 #include "analysis/db/analysis_record.hpp"
 #include "analysis/db/db_subcommands.hpp"
-#include "analysis/db/json_object.hpp"
 #include "analysis/db/results_reader.hpp"
+#include "sweep/store/json_dump.hpp"
 
 namespace sandpile::analysis::db {
 namespace {
@@ -76,10 +76,9 @@ Result<DatabaseSample> load(const DatabaseSampleQuery& q) {
     sample.quantity = fmt::format("|slope change| (units of {:g} deg)",
                                   q.bin > 0 ? q.bin : default_slope_bin_deg);
   sample.source = describe_source(q.database, sample.run_ids);
-  sample.options_json = JsonObject()
-                            .raw("bin", q.bin > 0 ? cli::json_number(q.bin) : "null")
-                            .text("measure", q.measure)
-                            .str();
+  const store::Json options = {{"bin", q.bin > 0 ? store::Json(q.bin) : store::Json(nullptr)},
+                               {"measure", q.measure}};
+  sample.options_json = store::dump_json(options);
   return sample;
 }
 

@@ -5,7 +5,6 @@
 #include <fmt/format.h>
 
 #include "analysis/cli/analyze_subcommands.hpp"
-#include "analysis/cli/json_text.hpp"
 
 namespace sandpile::analysis::db {
 
@@ -50,14 +49,16 @@ void write_plot_or_fail(const PlotSpec& spec, const std::filesystem::path& prefi
 }
 
 void store_and_report(const DatabaseOptions& o, const AnalyzeIo& io,
-                      const AnalysisIdentity& identity, const std::string& result_json) {
-  auto saved = save_analysis_result(o.database, identity, result_json);
+                      const AnalysisIdentity& identity, const store::Json& result) {
+  auto saved = save_analysis_result(o.database, identity, store::dump_json(result));
   if (!saved) cli::fail(io, identity.analysis, saved.error());
   const std::string key = analysis_key(identity);
   if (o.json) {
-    fmt::print(io.out, "{{\"database\":{},\"key\":{},\"options\":{},{}\n",
-               cli::json_string(o.database), cli::json_string(key), identity.options_json,
-               result_json.substr(1));
+    store::Json report = {{"database", o.database},
+                          {"key", key},
+                          {"options", store::Json::parse(identity.options_json)}};
+    for (const auto& [name, value] : result.items()) report[name] = value;
+    fmt::print(io.out, "{}\n", store::dump_json(report));
   } else {
     fmt::print(io.out, "analyses row {} ({})\n", key.substr(0, 16),
                *saved == SaveOutcome::stored      ? "stored"

@@ -12,6 +12,7 @@
 #include "analysis/db/analysis_record.hpp"
 #include "analysis/db/results_reader.hpp"
 #include "analysis/plot.hpp"
+#include "sweep/store/json_dump.hpp"
 
 namespace sandpile::analysis::db {
 
@@ -39,9 +40,9 @@ std::filesystem::path plot_prefix(const DatabaseOptions& options, std::string_vi
 void write_plot_or_fail(const PlotSpec& spec, const std::filesystem::path& prefix,
                         const AnalyzeIo& io, std::string_view command, bool quiet);
 
-// Saves result_json under the identity; with --json prints it (with the database and key in
-// front), else says whether the row was new.
+// Saves the result under the identity; with --json prints it (with the database, key and options
+// in front), else says whether the row was new.
 void store_and_report(const DatabaseOptions& options, const AnalyzeIo& io,
-                      const AnalysisIdentity& identity, const std::string& result_json);
+                      const AnalysisIdentity& identity, const store::Json& result);
 
 }  // namespace sandpile::analysis::db

@@ -12,7 +12,6 @@
 #include "analysis/cli/analyze_subcommands.hpp"
 #include "analysis/db/db_command.hpp"
 #include "analysis/db/db_subcommands.hpp"
-#include "analysis/db/json_object.hpp"
 #include "analysis/db/mass_series.hpp"
 #include "analysis/db/slope_statistics.hpp"
 
@@ -84,37 +83,32 @@ void run(const MassOptions& o, const AnalyzeIo& io) {
   Selection selection = open_selection(o.db, io, "mass");
   std::vector<RunMass> runs;
   MissedAvalanches total;
-  std::vector<std::string> runs_json;
+  store::Json runs_json = store::Json::array();
   for (const auto& row : selection.runs) {
     auto m = load_run(selection.reader, row, o);
     if (!m) cli::fail(io, "mass", m.error());
     total.avalanches += m->missed.avalanches, total.missed += m->missed.missed;
-    runs_json.push_back(JsonObject()
-                            .text("id", row.id)
-                            .raw("platform_length_m", row.platform_length_m
-                                                          ? cli::json_number(*row.platform_length_m)
-                                                          : "null")
-                            .count("drops", m->drop.size())
-                            .number("final_heap_mass_kg",
-                                    m->heap_mass_kg.empty() ? no_value : m->heap_mass_kg.back())
-                            .number("mean_heap_mass_kg", m->mean_kg)
-                            .number("sem_heap_mass_kg", m->sem_kg)
-                            .count("avalanches", m->missed.avalanches)
-                            .count("missed_by_mass", m->missed.missed)
-                            .number("missed_fraction", m->missed.fraction())
-                            .str());
+    runs_json.push_back(
+        {{"id", row.id},
+         {"platform_length_m",
+          row.platform_length_m ? store::Json(*row.platform_length_m) : store::Json(nullptr)},
+         {"drops", m->drop.size()},
+         {"final_heap_mass_kg", m->heap_mass_kg.empty() ? no_value : m->heap_mass_kg.back()},
+         {"mean_heap_mass_kg", m->mean_kg},
+         {"sem_heap_mass_kg", m->sem_kg},
+         {"avalanches", m->missed.avalanches},
+         {"missed_by_mass", m->missed.missed},
+         {"missed_fraction", m->missed.fraction()}});
     runs.push_back(std::move(*m));
   }
-  const std::string result = JsonObject()
-                                 .integer("threshold", o.threshold)
-                                 .number("transient_fraction", o.transient)
-                                 .raw("runs", json_array(runs_json))
-                                 .count("avalanches", total.avalanches)
-                                 .count("missed_by_mass", total.missed)
-                                 .number("missed_fraction", total.fraction())
-                                 .str();
+  const store::Json result = {{"threshold", o.threshold},
+                              {"transient_fraction", o.transient},
+                              {"runs", runs_json},
+                              {"avalanches", total.avalanches},
+                              {"missed_by_mass", total.missed},
+                              {"missed_fraction", total.fraction()}};
   const AnalysisIdentity identity{
-      "mass", JsonObject().integer("threshold", o.threshold).number("transient", o.transient).str(),
+      "mass", store::dump_json({{"threshold", o.threshold}, {"transient", o.transient}}),
       selection.run_ids()};
   if (!o.db.json) {
     fmt::print(io.out, "Mass on the platform and avalanches (Fig. 5, 6): {}, {} runs\n",

@@ -12,8 +12,8 @@
 #include "analysis/cli/analyze_subcommands.hpp"
 #include "analysis/db/db_command.hpp"
 #include "analysis/db/db_subcommands.hpp"
-#include "analysis/db/json_object.hpp"
 #include "analysis/db/slope_against_shape.hpp"
+#include "sweep/store/json_dump.hpp"
 
 namespace sandpile::analysis::db {
 namespace {
@@ -24,46 +24,39 @@ struct ShapeOptions {
   std::string estimator = "slope_deg";
 };
 
-std::string fit_json(const ShapeLine& line) {
-  JsonObject o;
-  o.count("points", line.points);
-  if (!line.fit) return o.raw("fit", "null").str();
+using store::Json;
+
+Json fit_json(const ShapeLine& line) {
+  if (!line.fit) return {{"points", line.points}, {"fit", nullptr}};
   const LinearFit& f = *line.fit;
-  auto pair = [](Interval i) {
-    return fmt::format("[{},{}]", cli::json_number(i.low), cli::json_number(i.high));
-  };
-  return o.number("a_deg", f.slope)
-      .number("a_error_deg", f.slope_error)
-      .raw("a_ci95_deg", pair(f.slope_ci95))
-      .number("b_deg", f.intercept)
-      .number("b_error_deg", f.intercept_error)
-      .raw("b_ci95_deg", pair(f.intercept_ci95))
-      .number("chi2_per_dof", f.residual_sd * f.residual_sd)
-      .count("dof", f.dof)
-      .number("paper_deviation_sigma", line.paper_deviation_sigma)
-      .boolean("paper_a_in_ci95", line.paper_in_ci95)
-      .str();
+  return {{"points", line.points},
+          {"a_deg", f.slope},
+          {"a_error_deg", f.slope_error},
+          {"a_ci95_deg", {f.slope_ci95.low, f.slope_ci95.high}},
+          {"b_deg", f.intercept},
+          {"b_error_deg", f.intercept_error},
+          {"b_ci95_deg", {f.intercept_ci95.low, f.intercept_ci95.high}},
+          {"chi2_per_dof", f.residual_sd * f.residual_sd},
+          {"dof", f.dof},
+          {"paper_deviation_sigma", line.paper_deviation_sigma},
+          {"paper_a_in_ci95", line.paper_in_ci95}};
 }
 
-std::string point_json(const ShapeSet& p) {
-  return JsonObject()
-      .count("set", p.set)
-      .count("runs", p.runs)
-      .number("l_over_r", p.point.l_over_r)
-      .number("shape", p.point.shape)
-      .text("branch", p.point.branch == ShapeBranch::lower ? "lower" : "upper")
-      .number("slope_deg", p.point.slope_deg)
-      .number("error_deg", p.point.error_deg)
-      .str();
+Json point_json(const ShapeSet& p) {
+  return {{"set", p.set},
+          {"runs", p.runs},
+          {"l_over_r", p.point.l_over_r},
+          {"shape", p.point.shape},
+          {"branch", p.point.branch == ShapeBranch::lower ? "lower" : "upper"},
+          {"slope_deg", p.point.slope_deg},
+          {"error_deg", p.point.error_deg}};
 }
 
-std::string left_out_json(const LeftOutSet& p) {
-  return JsonObject()
-      .count("set", p.set)
-      .text("model", p.round ? "disk" : "composite")
-      .number("l_over_r", p.l_over_r)
-      .text("run", p.run_id)
-      .str();
+Json left_out_json(const LeftOutSet& p) {
+  return {{"set", p.set},
+          {"model", p.round ? "disk" : "composite"},
+          {"l_over_r", p.l_over_r},
+          {"run", p.run_id}};
 }
 
 void print_line(std::FILE* out, const char* name, const ShapeLine& line) {
@@ -104,27 +97,24 @@ void run(const ShapeOptions& o, const AnalyzeIo& io) {
   const auto& [composite, round, left_out, round_mean, round_error, fits] = *figure;
   const std::vector<ShapePoint> points = figure->points();
 
-  std::vector<std::string> composite_json, round_json, left_out_json_items;
+  Json composite_json = Json::array(), round_json = Json::array(), left_out_items = Json::array();
   for (const auto& p : composite) composite_json.push_back(point_json(p));
   for (const auto& p : round) round_json.push_back(point_json(p));
-  for (const auto& p : left_out) left_out_json_items.push_back(left_out_json(p));
-  const std::string result = JsonObject()
-                                 .text("estimator", o.estimator)
-                                 .number("transient_fraction", o.transient)
-                                 .raw("points", json_array(composite_json))
-                                 .raw("round", json_array(round_json))
-                                 .raw("left_out", json_array(left_out_json_items))
-                                 .number("round_mean_deg", round_mean)
-                                 .number("round_error_deg", round_error)
-                                 .number("paper_a_deg", paper_shape_slope_deg)
-                                 .raw("fits", JsonObject()
-                                                  .raw("lower", fit_json(fits.lower))
-                                                  .raw("upper", fit_json(fits.upper))
-                                                  .raw("combined", fit_json(fits.combined))
-                                                  .str())
-                                 .str();
+  for (const auto& p : left_out) left_out_items.push_back(left_out_json(p));
+  const Json result = {{"estimator", o.estimator},
+                       {"transient_fraction", o.transient},
+                       {"points", composite_json},
+                       {"round", round_json},
+                       {"left_out", left_out_items},
+                       {"round_mean_deg", round_mean},
+                       {"round_error_deg", round_error},
+                       {"paper_a_deg", paper_shape_slope_deg},
+                       {"fits",
+                        {{"lower", fit_json(fits.lower)},
+                         {"upper", fit_json(fits.upper)},
+                         {"combined", fit_json(fits.combined)}}}};
   const AnalysisIdentity identity{
-      "shape", JsonObject().text("estimator", o.estimator).number("transient", o.transient).str(),
+      "shape", store::dump_json({{"estimator", o.estimator}, {"transient", o.transient}}),
       selection.run_ids()};
   if (!o.db.json) {
     fmt::print(io.out, "Slope against shape (Fig. 11): {}, {} runs; {} after the first {:.0f} %\n",

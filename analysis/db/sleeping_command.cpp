@@ -12,8 +12,8 @@
 #include "analysis/cli/analyze_subcommands.hpp"
 #include "analysis/db/db_command.hpp"
 #include "analysis/db/db_subcommands.hpp"
-#include "analysis/db/json_object.hpp"
 #include "analysis/db/sleeping_comparison.hpp"
+#include "sweep/store/json_dump.hpp"
 
 namespace sandpile::analysis::db {
 namespace {
@@ -28,60 +28,49 @@ struct SleepingOptions {
   std::int64_t tail = 0;
 };
 
-std::string difference_json(const std::optional<MeanDifference>& d) {
-  if (!d) return "null";
-  return JsonObject()
-      .number("difference", d->difference)
-      .number("error", d->error)
-      .number("dof", d->dof)
-      .number("p_value", d->p_value)
-      .str();
+using store::Json;
+
+Json difference_json(const std::optional<MeanDifference>& d) {
+  if (!d) return nullptr;
+  return {
+      {"difference", d->difference}, {"error", d->error}, {"dof", d->dof}, {"p_value", d->p_value}};
 }
 
-std::string set_json(const PileSet& set, std::size_t k) {
-  std::vector<std::string> piles;
+Json set_json(const PileSet& set, std::size_t k) {
+  Json piles = Json::array();
   for (const auto& p : set.piles)
-    piles.push_back(JsonObject()
-                        .text("id", p.run.id)
-                        .integer("seed", p.run.seed)
-                        .count("drops", p.drops)
-                        .number("phi_deg", p.phi_deg)
-                        .number("phi_fit_deg", p.phi_fit_deg)
-                        .number("mean_avalanche_size", p.mean_size)
-                        .integer("largest_avalanche", p.largest)
-                        .count("tail_drops", p.tail)
-                        .count("unsettled_drops", p.unsettled)
-                        .number("wall_s", p.wall_s)
-                        .str());
-  return JsonObject()
-      .count("set", k)
-      .raw("params", set.first().group_json)
-      .boolean("sleeping", set.sleeping)
-      .integer("tail_size", set.tail_size)
-      .raw("piles", json_array(piles))
-      .str();
+    piles.push_back({{"id", p.run.id},
+                     {"seed", p.run.seed},
+                     {"drops", p.drops},
+                     {"phi_deg", p.phi_deg},
+                     {"phi_fit_deg", p.phi_fit_deg},
+                     {"mean_avalanche_size", p.mean_size},
+                     {"largest_avalanche", p.largest},
+                     {"tail_drops", p.tail},
+                     {"unsettled_drops", p.unsettled},
+                     {"wall_s", p.wall_s}});
+  return {{"set", k},
+          {"params", Json::parse(set.first().group_json)},
+          {"sleeping", set.sleeping},
+          {"tail_size", set.tail_size},
+          {"piles", piles}};
 }
 
-std::string result_json(const SleepingComparison& c) {
-  std::vector<std::string> sets, comparisons;
+Json result_json(const SleepingComparison& c) {
+  Json sets = Json::array(), comparisons = Json::array();
   for (std::size_t k = 0; k < c.sets.size(); ++k) sets.push_back(set_json(c.sets[k], k));
   for (const auto& s : c.comparisons)
-    comparisons.push_back(JsonObject()
-                              .count("set", s.set)
-                              .count("reference", s.reference)
-                              .raw("phi_deg", difference_json(s.phi))
-                              .raw("phi_fit_deg", difference_json(s.phi_fit))
-                              .raw("mean_avalanche_size", difference_json(s.mean_size))
-                              .number("tail_p_value", s.tail_p_value)
-                              .number("ks_statistic", s.sizes.statistic)
-                              .number("ks_p_value", s.sizes.p_value)
-                              .number("speed_up", s.speed_up)
-                              .str());
-  return JsonObject()
-      .number("transient_fraction", c.transient_fraction)
-      .raw("sets", json_array(sets))
-      .raw("comparisons", json_array(comparisons))
-      .str();
+    comparisons.push_back({{"set", s.set},
+                           {"reference", s.reference},
+                           {"phi_deg", difference_json(s.phi)},
+                           {"phi_fit_deg", difference_json(s.phi_fit)},
+                           {"mean_avalanche_size", difference_json(s.mean_size)},
+                           {"tail_p_value", s.tail_p_value},
+                           {"ks_statistic", s.sizes.statistic},
+                           {"ks_p_value", s.sizes.p_value},
+                           {"speed_up", s.speed_up}});
+  return {
+      {"transient_fraction", c.transient_fraction}, {"sets", sets}, {"comparisons", comparisons}};
 }
 
 void print_set(std::FILE* out, const PileSet& set, std::size_t k) {
@@ -183,13 +172,9 @@ void run(const SleepingOptions& o, const AnalyzeIo& io) {
   if (!comparison) cli::fail(io, "sleeping", comparison.error());
   std::vector<std::string> reference_ids =
       reference ? reference->run_ids() : std::vector<std::string>{};
-  const AnalysisIdentity identity{"sleeping",
-                                  JsonObject()
-                                      .number("transient", o.transient)
-                                      .integer("tail", o.tail)
-                                      .raw("reference_runs", json_string_array(reference_ids))
-                                      .str(),
-                                  selection.run_ids()};
+  const Json options = {
+      {"transient", o.transient}, {"tail", o.tail}, {"reference_runs", reference_ids}};
+  const AnalysisIdentity identity{"sleeping", store::dump_json(options), selection.run_ids()};
   if (!o.db.json) {
     fmt::print(io.out,
                "Sleeping against no sleeping: {}{}; Φ over the last {:.0f} % of the drops\n",

@@ -11,8 +11,8 @@
 #include "analysis/cli/analyze_subcommands.hpp"
 #include "analysis/db/db_command.hpp"
 #include "analysis/db/db_subcommands.hpp"
-#include "analysis/db/json_object.hpp"
 #include "analysis/db/slope_ensemble.hpp"
+#include "sweep/store/json_dump.hpp"
 
 namespace sandpile::analysis::db {
 namespace {
@@ -22,61 +22,52 @@ struct SlopeOptions {
   double transient = 0.5;
 };
 
-std::string trend_json(const Trend& t) {
-  return JsonObject()
-      .number("deg_per_grain", t.slope)
-      .number("error", t.error)
-      .raw("ci95",
-           fmt::format("[{},{}]", cli::json_number(t.ci95.low), cli::json_number(t.ci95.high)))
-      .number("dof", t.dof)
-      .boolean("consistent_with_zero", t.consistent_with_zero())
-      .str();
+using store::Json;
+
+Json trend_json(const Trend& t) {
+  return {{"deg_per_grain", t.slope},
+          {"error", t.error},
+          {"ci95", {t.ci95.low, t.ci95.high}},
+          {"dof", t.dof},
+          {"consistent_with_zero", t.consistent_with_zero()}};
 }
 
-std::string result_json(const SlopeEnsembles& e) {
-  JsonObject estimators;
+Json result_json(const SlopeEnsembles& e) {
+  Json estimators = Json::object();
   for (SlopeEstimator est : slope_estimators) {
     const auto i = static_cast<std::size_t>(est);
-    std::vector<std::string> runs, sets;
+    Json runs = Json::array(), sets = Json::array();
     for (const auto& r : e.runs) {
       const SeriesSlope& s = r.stats[i];
-      runs.push_back(JsonObject()
-                         .text("id", r.run.id)
-                         .count("set", r.set)
-                         .integer("seed", r.run.seed)
-                         .count("drops", s.drops)
-                         .count("first_used", s.first_used)
-                         .count("used", s.used)
-                         .number("mean_deg", s.mean)
-                         .number("sem_deg", s.sem)
-                         .text("sem_method", s.sem_method)
-                         .raw("trend", trend_json(s.trend))
-                         .str());
+      runs.push_back({{"id", r.run.id},
+                      {"set", r.set},
+                      {"seed", r.run.seed},
+                      {"drops", s.drops},
+                      {"first_used", s.first_used},
+                      {"used", s.used},
+                      {"mean_deg", s.mean},
+                      {"sem_deg", s.sem},
+                      {"sem_method", s.sem_method},
+                      {"trend", trend_json(s.trend)}});
     }
     for (std::size_t k = 0; k < e.sets.size(); ++k) {
       const EnsembleSlope& s = e.sets[k].stats[i];
       const RunRow& first = e.first_run(e.sets[k]);
-      sets.push_back(JsonObject()
-                         .count("set", k)
-                         .raw("params", first.group_json)
-                         .text("model", first.model)
-                         .number("l_over_r", first.l_over_r)
-                         .integer("grains", first.grains)
-                         .count("runs", s.runs)
-                         .number("mean_deg", s.mean)
-                         .number("seed_sd_deg", s.seed_sd)
-                         .number("seed_sem_deg", s.seed_sem)
-                         .number("within_sem_deg", s.within_sem)
-                         .raw("trend", trend_json(s.trend))
-                         .str());
+      sets.push_back({{"set", k},
+                      {"params", Json::parse(first.group_json)},
+                      {"model", first.model},
+                      {"l_over_r", first.l_over_r},
+                      {"grains", first.grains},
+                      {"runs", s.runs},
+                      {"mean_deg", s.mean},
+                      {"seed_sd_deg", s.seed_sd},
+                      {"seed_sem_deg", s.seed_sem},
+                      {"within_sem_deg", s.within_sem},
+                      {"trend", trend_json(s.trend)}});
     }
-    estimators.raw(column_of(est),
-                   JsonObject().raw("runs", json_array(runs)).raw("sets", json_array(sets)).str());
+    estimators[column_of(est)] = {{"runs", runs}, {"sets", sets}};
   }
-  return JsonObject()
-      .number("transient_fraction", e.transient_fraction)
-      .raw("estimators", estimators.str())
-      .str();
+  return {{"transient_fraction", e.transient_fraction}, {"estimators", estimators}};
 }
 
 std::string interval(const Trend& t) {
@@ -160,7 +151,7 @@ void run(const SlopeOptions& o, const AnalyzeIo& io) {
   Selection selection = open_selection(o.db, io, "slope");
   auto ensembles = load_slope_ensembles(selection.reader, selection.runs, o.transient);
   if (!ensembles) cli::fail(io, "slope", ensembles.error());
-  const AnalysisIdentity identity{"slope", JsonObject().number("transient", o.transient).str(),
+  const AnalysisIdentity identity{"slope", store::dump_json({{"transient", o.transient}}),
                                   selection.run_ids()};
   if (!o.db.json) print_table(io.out, o, *ensembles);
   store_and_report(o.db, io, identity, result_json(*ensembles));

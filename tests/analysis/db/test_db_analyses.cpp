@@ -6,6 +6,7 @@
 #include <map>
 #include <random>
 #include <string>
+#include <variant>
 #include <vector>
 
 #include <fmt/format.h>
@@ -217,6 +218,34 @@ TEST_F(DbAnalyses, RerunningStoresNoDuplicateAndLeavesTheRestAlone) {
   const auto after = other_tables(db_);
   ASSERT_EQ(before.size(), after.size());
   for (std::size_t i = 0; i < before.size(); ++i) EXPECT_TRUE(before[i].rows == after[i].rows) << i;
+}
+
+// --json prints the database, the key and the options, then exactly the result the store keeps;
+// both parse, and the stored text reads back to the printed values.
+TEST_F(DbAnalyses, JsonPrintsTheStoredResultAfterItsIdentity) {
+  using store::Json;
+  for (const std::string name : {"slope", "shape", "mass"}) {
+    const Outcome r = run({name, db_.string(), "--json", "--no-plot"});
+    ASSERT_FALSE(r.threw) << r.err;
+    const Json printed = Json::parse(r.out);
+    store::SqliteDb c = store::open_store_read_only(db_);
+    const auto row = store::run_query(
+        c, "SELECT key, options_json, result_json FROM analyses WHERE analysis = '" + name + "'");
+    ASSERT_EQ(row.rows.size(), 1u) << name;
+    const Json stored = Json::parse(std::get<std::string>(row.rows[0][2]));
+    Json expected = {{"database", db_.string()},
+                     {"key", std::get<std::string>(row.rows[0][0])},
+                     {"options", Json::parse(std::get<std::string>(row.rows[0][1]))}};
+    for (auto it = stored.begin(); it != stored.end(); ++it) expected[it.key()] = it.value();
+    EXPECT_EQ(printed, expected) << name;
+    EXPECT_EQ(printed.dump(), expected.dump()) << name << ": the same keys in the same order";
+  }
+  // A set's parameters are JSON in the stored result, not a string holding JSON.
+  const double l_over_r = number(db_,
+                                 "SELECT json_extract(result_json, "
+                                 "'$.estimators.slope_deg.sets[0].params.grain.L_over_r') FROM "
+                                 "analyses WHERE analysis = 'slope'");
+  EXPECT_EQ(l_over_r, 2.5);
 }
 
 TEST_F(DbAnalyses, ErrorsNameTheProblem) {
