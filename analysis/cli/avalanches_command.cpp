@@ -15,6 +15,7 @@
 #include "analysis/integer_series_file.hpp"
 #include "analysis/power_law_report.hpp"
 #include "analysis/waiting_times.hpp"
+#include "sweep/cli/number_checks.hpp"
 #include "sweep/store/json_dump.hpp"
 
 namespace sandpile::analysis::cli {
@@ -227,9 +228,11 @@ void register_avalanches_command(CLI::App& analyze, AnalyzeIo io) {
                   "slope (|d_slope_deg| in --bin degrees)")
       ->capture_default_str()
       ->check(CLI::IsMember({"size", "mass", "slope"}));
-  sub->add_option("--bin", options->query.bin,
-                  "Database: unit of mass or slope (kg or deg; default one grain mass or 0.1 deg)")
-      ->check(CLI::PositiveNumber);
+  sandpile::cli::default_in_words(
+      sub->add_option("--bin", options->query.bin,
+                      "Database: unit of mass or slope (kg or deg; default one grain mass or "
+                      "0.1 deg)"))
+      ->check(sandpile::cli::positive_number());
   sub->add_flag("--no-plot", options->no_plot, "Database: write no plot");
   sub->add_flag("--json", options->json, "Print the results as JSON");
   sub->add_option("--bootstrap", options->bootstrap,
@@ -246,11 +249,11 @@ void register_avalanches_command(CLI::App& analyze, AnalyzeIo io) {
   sub->add_option("--waiting-times", options->waiting_threshold,
                   "Fit the waiting times (in drops) between sizes >= THRESHOLD instead");
   sub->add_option("--xmin", options->xmin, "Fix xmin instead of choosing it by the KS distance")
-      ->check(CLI::PositiveNumber);
+      ->check(sandpile::cli::integer_at_least(1));
   sub->add_option("--bins-per-decade", options->bins_per_decade,
                   "Log bins per decade for the histogram and the log-log slope")
       ->capture_default_str()
-      ->check(CLI::PositiveNumber);
+      ->check(sandpile::cli::positive_number());
   sub->callback([options, io] { run(*options, io); });
 }
 

@@ -14,6 +14,7 @@
 #include "analysis/db/db_subcommands.hpp"
 #include "analysis/db/mass_series.hpp"
 #include "analysis/db/slope_statistics.hpp"
+#include "sweep/cli/number_checks.hpp"
 
 namespace sandpile::analysis::db {
 namespace {
@@ -152,7 +153,7 @@ void register_mass_command(CLI::App& analyze, AnalyzeIo io) {
   sub->add_option("--threshold", options->threshold,
                   "Smallest avalanche_size that counts as an avalanche")
       ->capture_default_str()
-      ->check(CLI::PositiveNumber);
+      ->check(sandpile::cli::integer_at_least(1));
   sub->add_option("--transient", options->transient,
                   "Fraction of the drops left out before the mean heap mass")
       ->capture_default_str()

@@ -13,6 +13,7 @@
 #include "analysis/db/db_command.hpp"
 #include "analysis/db/db_subcommands.hpp"
 #include "analysis/db/sleeping_comparison.hpp"
+#include "sweep/cli/number_checks.hpp"
 #include "sweep/store/json_dump.hpp"
 
 namespace sandpile::analysis::db {
@@ -210,9 +211,10 @@ void register_sleeping_command(CLI::App& analyze, AnalyzeIo io) {
                   "Fraction of each pile's drops left out before the mean Φ")
       ->capture_default_str()
       ->check(CLI::Range(0.0, 0.999));
-  sub->add_option("--tail", options->tail,
-                  "Smallest N_A counted as a large avalanche (default: a tenth of the grains)")
-      ->check(CLI::PositiveNumber);
+  sandpile::cli::default_in_words(
+      sub->add_option("--tail", options->tail,
+                      "Smallest N_A counted as a large avalanche (default: a tenth of the grains)"))
+      ->check(sandpile::cli::integer_at_least(1));
   sub->callback([options, io] { run(*options, io); });
 }
 

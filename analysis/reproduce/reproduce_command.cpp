@@ -15,6 +15,7 @@
 #include "analysis/reproduce/report_writer.hpp"
 #include "analysis/reproduce/study_runner.hpp"
 #include "engine/scene/scene_error.hpp"
+#include "sweep/cli/number_checks.hpp"
 #include "sweep/study/run_identity.hpp"
 
 namespace sandpile::reproduce {
@@ -179,9 +180,9 @@ void register_reproduce_command(CLI::App& app) {
                   "Result store (default: STUDIES/paper.sqlite, paper-medium.sqlite, "
                   "paper-quick.sqlite, paper-ci.sqlite)");
   cmd->add_option("--out", o->out, "Directory of the report and its figures (default: STUDIES)");
-  cmd->add_option("--threads", o->threads,
-                  "Worker threads for runs and bootstraps (default: all "
-                  "cores)")
+  cli::default_in_words(cmd->add_option("--threads", o->threads,
+                                        "Worker threads for runs and bootstraps (default: all "
+                                        "cores)"))
       ->check(CLI::Range(1, 4096));
   cmd->add_option("--only", o->only, "Comma-separated figures, e.g. fig3,fig11 (default: all)");
   cmd->add_option("--studies", o->studies, "The studies/paper directory")->capture_default_str();

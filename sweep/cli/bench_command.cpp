@@ -168,9 +168,11 @@ void register_bench_command(CLI::App& app) {
                       "Scene file whose [sleep] thresholds the compared drops with sleeping use; "
                       "the heap still grows with its own")
           ->check(CLI::ExistingFile);
-  cmd->add_option("--hold", o->sleeping.hold_s,
-                  "With --paired: before each drop, also leave the heap this many seconds "
-                  "without a new grain, awake and with sleeping, and count the grains it displaces")
+  default_in_words(
+      cmd->add_option("--hold", o->sleeping.hold_s,
+                      "With --paired: before each drop, also leave the heap this many seconds "
+                      "without a new grain, awake and with sleeping, and count the grains it "
+                      "displaces"))
       ->check(positive_number())
       ->needs(paired);
   cmd->callback([o, sleeping, from, compare_drops, paired, compare_sleep] {

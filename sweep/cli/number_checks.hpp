@@ -1,5 +1,6 @@
 // Range checks for numeric options whose error says the bound the user can act on: CLI11's
-// PositiveNumber and NonNegativeNumber print DBL_MAX in 300 digits as the upper end.
+// PositiveNumber and NonNegativeNumber print DBL_MAX in 300 digits as the upper end. The
+// analyses' options use them too.
 #pragma once
 
 #include <fmt/format.h>
@@ -33,6 +34,13 @@ inline CLI::Validator positive_number() {
         return {};
       },
       "NUMBER>0");
+}
+
+// For an option whose unset value stands for "worked out when it runs" (0 threads: all cores):
+// --help then shows no default beside the option, whose text says what happens, instead of a
+// number its own check refuses ("[1 - 4096]=0").
+inline CLI::Option* default_in_words(CLI::Option* option) {
+  return option->default_str("");
 }
 
 // Text that must not be empty (an id, a prefix, a name).

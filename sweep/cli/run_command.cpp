@@ -8,12 +8,14 @@
 #include <CLI/CLI.hpp>
 #include <chrono>
 #include <memory>
+#include <optional>
 #include <stdexcept>
 #include <string>
 
 #include "sweep/cli/commands.hpp"
 #include "sweep/cli/cost_rate.hpp"
 #include "sweep/cli/exit_codes.hpp"
+#include "sweep/cli/number_checks.hpp"
 #include "sweep/cli/output_path.hpp"
 #include "sweep/cli/summary_json.hpp"
 #include "sweep/scheduler/progress.hpp"
@@ -32,7 +34,7 @@ struct RunOptions {
   bool retry_failed = false;
   std::string shard;
   bool mpi = false;
-  std::int64_t checkpoint_every = -1;  // -1: the study's
+  std::optional<std::int64_t> checkpoint_every;  // unset: the study's
   bool quiet = false;
   bool force = false;
   int progress_every_s = 10;
@@ -87,7 +89,7 @@ void run(const RunOptions& o) {
   } catch (const std::invalid_argument& e) {
     throw CLI::ValidationError(e.what());  // a usage error (exit 2)
   }
-  if (o.checkpoint_every >= 0) options.checkpoint_every = o.checkpoint_every;
+  if (o.checkpoint_every) options.checkpoint_every = *o.checkpoint_every;
   options.quiet = o.quiet;
   options.progress_interval = std::chrono::seconds(o.progress_every_s);
 #ifdef SANDPILE_VERSION
@@ -141,7 +143,7 @@ void register_run_command(CLI::App& app) {
   cmd->add_option("study", o->study, "Study file (TOML)")->required();
   cmd->add_option("--db", o->db, "Result store (SQLite), created when missing (and its folder)")
       ->required();
-  cmd->add_option("--threads", o->threads, "Worker threads (default: all cores)")
+  default_in_words(cmd->add_option("--threads", o->threads, "Worker threads (default: all cores)"))
       ->check(CLI::Range(1, 4096));
   cmd->add_flag("--retry-failed", o->retry_failed, "Run failed runs again, from scratch");
   cmd->add_option("--shard", o->shard,
@@ -151,7 +153,7 @@ void register_run_command(CLI::App& app) {
   cmd->add_option("--checkpoint-every", o->checkpoint_every,
                   "Drops between checkpoints of a run (0: only on SIGINT/SIGTERM); default: "
                   "the study's")
-      ->check(CLI::NonNegativeNumber);
+      ->check(integer_at_least(0));
   cmd->add_flag("--force", o->force,
                 "Start even when the estimated cost is over a week of one core");
   cmd->add_flag("--quiet,-q", o->quiet, "No progress or summary on stderr");

@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "sweep/cli/commands.hpp"
+#include "sweep/cli/number_checks.hpp"
 #include "sweep/cli/shard_progress.hpp"
 #include "sweep/cli/slurm_client.hpp"
 #include "sweep/cli/slurm_scripts.hpp"
@@ -253,9 +254,9 @@ void register_submit_command(CLI::App& app) {
       "unfinished runs, which resume from their checkpoints");
   cmd->add_option("study", o->study, "Study file (TOML)")->required()->check(CLI::ExistingFile);
   cmd->add_option("--db", o->db, "Result store the merge job writes (SQLite)")->required();
-  cmd->add_option("--shards", o->shards,
-                  "Array tasks, each one shard of the study (default: runs / --cpus-per-task, "
-                  "at most 1000)")
+  default_in_words(cmd->add_option("--shards", o->shards,
+                                   "Array tasks, each one shard of the study (default: runs / "
+                                   "--cpus-per-task, at most 1000)"))
       ->check(CLI::Range(std::int64_t{1}, std::int64_t{1000000}));
   cmd->add_option("--time", o->resources.time,
                   "Time limit of each task (sbatch --time: minutes, h:mm:ss, d-hh:mm)");
@@ -275,7 +276,8 @@ void register_submit_command(CLI::App& app) {
                 "finishes without running submit again");
   cmd->add_flag("--mpi", o->mpi,
                 "One job: the MPI farm under srun writing the store itself, instead of an array");
-  cmd->add_option("--ntasks", o->ntasks, "With --mpi: ranks (default: runs + 1, at most 65)")
+  default_in_words(
+      cmd->add_option("--ntasks", o->ntasks, "With --mpi: ranks (default: runs + 1, at most 65)"))
       ->check(CLI::Range(2, 100000));
   cmd->add_flag("--dry-run", o->dry_run, "Print the scripts and sbatch commands; submit nothing");
   cmd->callback([o] { submit(*o); });

@@ -1,8 +1,9 @@
 # The command line, run as a process: what the benchmarks report, what simulate and the store
-# commands write, and the progress line of simulate.
+# commands write, the progress line of simulate, and every --help.
 sandpile_add_test(test_cli
   SOURCES
     test_bench_sleeping.cpp
+    test_help_text.cpp
     test_simulate_outputs.cpp
     test_store_outputs.cpp
     test_terminal_output.cpp
