@@ -88,6 +88,16 @@ TEST_F(QueryTest, JsonEscapesTextAndWritesInfinityAsNull) {
   EXPECT_EQ(keys, (std::vector<std::string>{"name", "text", "big", "small", "x", "two"}));
 }
 
+TEST_F(QueryTest, JsonStaysValidForTextThatIsNotUtf8) {
+  // A hand-made store may hold any bytes in a TEXT column; the document must still parse.
+  const std::string json =
+      query("SELECT CAST(x'6162ff63' AS TEXT) AS text, 'ok' AS next", OutputFormat::json);
+  const Json rows = Json::parse(json, nullptr, false);
+  ASSERT_FALSE(rows.is_discarded()) << json;
+  EXPECT_EQ(rows[0]["text"], "ab\uFFFDc");  // the byte 0xff became the replacement character
+  EXPECT_EQ(rows[0]["next"], "ok");
+}
+
 TEST_F(QueryTest, CsvNumbersReadBackExactly) {
   const std::string csv =
       query("SELECT slope_deg FROM drops ORDER BY \"drop\" LIMIT 1", OutputFormat::csv);
