@@ -1,12 +1,13 @@
 # The command line, run as a process: what the benchmarks report, what simulate and the store
-# commands write, and the progress line of simulate.
+# commands write, the progress line of simulate, and every --help.
 sandpile_add_test(test_cli
   SOURCES
     test_bench_sleeping.cpp
+    test_help_text.cpp
     test_simulate_outputs.cpp
     test_store_outputs.cpp
     test_terminal_output.cpp
-  LIBS sandpile_cli
+  LIBS sandpile_cli nlohmann_json::nlohmann_json
   LABELS sweep)
 add_dependencies(test_cli sandpile)
 # README's Python snippet, run on real outputs with the standard library (.ci/packages.txt
