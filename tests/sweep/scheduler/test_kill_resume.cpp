@@ -76,11 +76,12 @@ struct KillResume : ::testing::Test {
   }
 
   // Starts a sweep and sends `signal` once `ready` holds for its database; false when the
-  // sweep ended first.
+  // sweep ended first. The deadline only catches a sweep that hangs: under the sanitizer on a
+  // loaded machine a run of this study takes minutes.
   bool interrupt_when(const std::filesystem::path& db, int signal,
                       const std::function<bool(const Progress&)>& ready, ProcessResult& result) {
     const pid_t pid = spawn(args(db), log);
-    const auto deadline = std::chrono::steady_clock::now() + 60s;
+    const auto deadline = std::chrono::steady_clock::now() + 900s;
     while (std::chrono::steady_clock::now() < deadline) {
       if (has_exited(pid, result, log)) return false;
       if (ready(progress_of(db))) {
