@@ -23,8 +23,9 @@ struct Gravity {
       d.force.row(0).setZero();
       d.force.row(1) = -g * d.mass.matrix().transpose();
     } else {
-      for_each_disk(ctx.disks,
-                    [&](std::int32_t k) { d.force.col(k) = Eigen::Vector2d{0, -g * d.mass[k]}; });
+      for_each_disk(ctx.disks, [&](std::int32_t k) {
+        d.force.col(k) = Eigen::Vector2d{0, -g * d.mass[k]};
+      });
     }
   }
 

@@ -8,6 +8,7 @@
 
 #include <cstdint>
 #include <string>
+#include <utility>
 
 #include "engine/effects/effect_context.hpp"
 #include "engine/protocol/instability.hpp"
@@ -21,7 +22,7 @@ template <class S, class Ctx>
 constexpr int force_starters() {
   int n = 0;
   S::for_each([&]<class E>() {
-    if constexpr (requires(Ctx& c) { E::start_forces(c); }) ++n;
+    if constexpr (requires { E::start_forces(std::declval<Ctx&>()); }) ++n;
   });
   return n;
 }
