@@ -9,7 +9,7 @@
 namespace sandpile {
 namespace {
 
-constexpr double deg = M_PI / 180;
+constexpr double radians_per_degree = M_PI / 180;
 
 TEST(SlopeLines, EachHalfIsTheEq13TriangleFromTheApexOnTheAxisToTheToe) {
   SurfaceProfile profile;
@@ -26,13 +26,13 @@ TEST(SlopeLines, EachHalfIsTheEq13TriangleFromTheApexOnTheAxisToTheToe) {
   EXPECT_DOUBLE_EQ(left.x_from_m, 0);
   EXPECT_DOUBLE_EQ(left.y_from_m, 1e-3 + 0.012);
   EXPECT_DOUBLE_EQ(left.y_to_m, 1e-3);
-  EXPECT_NEAR(left.x_to_m, -0.012 / std::tan(30 * deg), 1e-15);
+  EXPECT_NEAR(left.x_to_m, -0.012 / std::tan(30 * radians_per_degree), 1e-15);
   EXPECT_DOUBLE_EQ(right.y_from_m, 1e-3 + 0.010);
-  EXPECT_NEAR(right.x_to_m, 0.010 / std::tan(20 * deg), 1e-15);
+  EXPECT_NEAR(right.x_to_m, 0.010 / std::tan(20 * radians_per_degree), 1e-15);
   // Drawn, each line rises at the stored Φ, not at the flank fit's angle.
   for (const auto& [line, phi] : {std::pair{left, 30.0}, std::pair{right, 20.0}})
     EXPECT_NEAR(std::atan((line.y_from_m - line.y_to_m) / std::abs(line.x_to_m - line.x_from_m)),
-                phi * deg, 1e-12);
+                phi * radians_per_degree, 1e-12);
 }
 
 TEST(SlopeLines, AHalfWithoutHeightOrSlopeHasNoLine) {
