@@ -3,9 +3,10 @@
 // cores") that the option's own check refuses; and range errors say the bound, not DBL_MAX.
 #include <gtest/gtest.h>
 
-#include <regex>
+#include <algorithm>
 #include <sstream>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "cli_process.hpp"
@@ -44,23 +45,52 @@ void collect(const std::filesystem::path& dir, const std::string& command, std::
     collect(dir, command.empty() ? sub : command + " " + sub, out);
 }
 
+// Moves `at` past `literal` when the text there is `literal`. (No std::regex here: GCC 12 warns
+// inside it under the sanitizer build.)
+bool skip(const std::string& text, std::size_t& at, std::string_view literal) {
+  if (text.compare(at, literal.size(), literal) != 0) return false;
+  at += literal.size();
+  return true;
+}
+
+// The number at `at` (sign, digits, point, exponent), moving `at` past it; "" when none.
+std::string number(const std::string& text, std::size_t& at) {
+  const std::size_t end = std::min(text.find_first_not_of("-+.e0123456789", at), text.size());
+  std::string n = text.substr(at, end - at);
+  at = end;
+  return n;
+}
+
 // "=V" after "in [LO - HI]", "POSITIVE", "NUMBER>0" or "INT>=LO": a default the check refuses.
 std::vector<std::string> defaults_outside_their_check(const std::string& help) {
   std::vector<std::string> bad;
-  const std::regex range(R"(in \[(-?[0-9.e+]+) - (-?[0-9.e+]+)\]=(-?[0-9.e+]+))");
-  const std::regex positive(R"((?:POSITIVE|NUMBER>0)=(-?[0-9.e+]+))");
-  const std::regex at_least(R"(INT>=(-?[0-9]+)=(-?[0-9]+))");
-  for (auto it = std::sregex_iterator(help.begin(), help.end(), range);
-       it != std::sregex_iterator(); ++it) {
-    const double v = std::stod((*it)[3]);
-    if (v < std::stod((*it)[1]) || v > std::stod((*it)[2])) bad.push_back(it->str());
+  const auto each = [&](std::string_view tag, const auto& refused) {
+    for (std::size_t start = help.find(tag); start != std::string::npos;
+         start = help.find(tag, start + 1)) {
+      std::size_t at = start + tag.size();
+      if (refused(at)) bad.push_back(help.substr(start, at - start));
+    }
+  };
+  each("in [", [&](std::size_t& at) {
+    const std::string low = number(help, at);
+    if (low.empty() || !skip(help, at, " - ")) return false;
+    const std::string high = number(help, at);
+    if (high.empty() || !skip(help, at, "]=")) return false;
+    const std::string v = number(help, at);
+    return !v.empty() && (std::stod(v) < std::stod(low) || std::stod(v) > std::stod(high));
+  });
+  for (const std::string_view tag : {"POSITIVE=", "NUMBER>0="}) {
+    each(tag, [&](std::size_t& at) {
+      const std::string v = number(help, at);
+      return !v.empty() && std::stod(v) <= 0;
+    });
   }
-  for (auto it = std::sregex_iterator(help.begin(), help.end(), positive);
-       it != std::sregex_iterator(); ++it)
-    if (std::stod((*it)[1]) <= 0) bad.push_back(it->str());
-  for (auto it = std::sregex_iterator(help.begin(), help.end(), at_least);
-       it != std::sregex_iterator(); ++it)
-    if (std::stoll((*it)[2]) < std::stoll((*it)[1])) bad.push_back(it->str());
+  each("INT>=", [&](std::size_t& at) {
+    const std::string low = number(help, at);
+    if (low.empty() || !skip(help, at, "=")) return false;
+    const std::string v = number(help, at);
+    return !v.empty() && std::stoll(v) < std::stoll(low);
+  });
   return bad;
 }
 
