@@ -14,7 +14,7 @@ struct Gravity {
   static constexpr std::string_view name = "gravity";
 
   // Sets each moving disk's force to −m g ŷ: the reset of the force sum and its first term in
-  // one pass over the disks (a separate zeroing pass cost 7 % of a settled bed's step).
+  // one pass over the disks (a separate zeroing pass was 7 % of a settled bed's instructions).
   template <class Ctx>
   static void start_forces(Ctx& ctx) {
     auto& d = ctx.world.disks;
