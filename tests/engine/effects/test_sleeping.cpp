@@ -5,6 +5,7 @@
 #include "engine/effects/disk_contact.hpp"
 #include "engine/effects/normal_contact.hpp"
 #include "engine/effects/sleep_state.hpp"
+#include "tests/engine/effects/wake_check.hpp"
 #include "tests/engine/scene_fixtures.hpp"
 
 namespace sandpile {
@@ -107,18 +108,6 @@ TEST(Sleeping, RestoringWithASleepSpeedOfZeroWakesEveryGrain) {
   EXPECT_DOUBLE_EQ(ev.disk_steps, static_cast<double>(ev.steps) * awake->world().disks.size());
 }
 
-// Puts every grain of `w` to sleep and runs the settle check with `params`; returns who woke.
-std::vector<bool> woken_by_check(World w, const SleepParams& params) {
-  SleepState state(params, 9.81);
-  state.grow(w);
-  std::fill(state.grain_asleep().begin(), state.grain_asleep().end(), 1);
-  state.rebuild_lists(w);
-  state.wake_unbalanced(w, nullptr, Material{}.normal_stiffness, false);
-  std::vector<bool> out;
-  for (const auto a : state.grain_asleep()) out.push_back(a == 0);
-  return out;
-}
-
 // A settled pile whose grains all sleep, every sleeper in balance; the checks below move one
 // grain by hand, as the awake grains of a drop would, and look at whom the balance check wakes.
 class BalanceCheck : public ::testing::Test {
@@ -158,7 +147,7 @@ class BalanceCheck : public ::testing::Test {
   // Puts every grain to sleep and runs the check; returns who woke.
   std::vector<bool> woken() { return woken_with(balanced); }
   std::vector<bool> woken_with(const SleepParams& params) const {
-    return woken_by_check(w, params);
+    return test::woken_by_check(w, params);
   }
   // The moved grain `top` woke, and no grain outside `around` did.
   void expect_woken_around(const std::vector<bool>& around, const std::vector<bool>& awake) const {

@@ -7,6 +7,7 @@
 #include "engine/effects/disk_contact.hpp"
 #include "engine/effects/normal_contact.hpp"
 #include "engine/effects/sleep_state.hpp"
+#include "tests/engine/effects/wake_check.hpp"
 #include "tests/engine/scene_fixtures.hpp"
 
 namespace sandpile {
@@ -54,9 +55,9 @@ TEST(WakeAll, ARefreshLetsTheHeapTakeUpTheLoadsItsSleepersHeld) {
   for (int k = 0; k < 12; ++k) never_asleep->drop_one();
   // A settled drop leaves a few grains still creeping below v_rest, sleeping or not (4 of 12
   // without sleeping, 2 refreshed, 9 rigid).
-  const auto unbalanced_free = count_true(woken_by_check(never_asleep->world(), check));
-  EXPECT_GE(count_true(woken_by_check(rigid->world(), check)), unbalanced_free + 3);
-  EXPECT_LE(count_true(woken_by_check(refreshed->world(), check)), unbalanced_free + 1);
+  const auto unbalanced_free = count_true(test::woken_by_check(never_asleep->world(), check));
+  EXPECT_GE(count_true(test::woken_by_check(rigid->world(), check)), unbalanced_free + 3);
+  EXPECT_LE(count_true(test::woken_by_check(refreshed->world(), check)), unbalanced_free + 1);
 }
 
 // Every third drop only: the first two are those of a scene without the refresh, bit for bit,
