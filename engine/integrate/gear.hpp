@@ -7,6 +7,7 @@
 #include <cstddef>
 #include <vector>
 
+#include "engine/integrate/lanes.hpp"
 #include "engine/state/disk_range.hpp"
 
 namespace sandpile {
@@ -47,36 +48,49 @@ struct GearHistory {
   }
 };
 
+// Calls f.template operator()<T>(e) for the first element e of each group of unknowns of the
+// range: the two coordinates of a disk together when there are two per disk.
+template <std::size_t Comps, class Range, class F>
+void for_each_lane_group(const Range& range, F&& f) {
+  static_assert(Comps == 1 || Comps == 2);
+  if constexpr (Comps == 2)
+    for_each_disk(range, [&](std::int32_t k) {
+      f.template operator()<Lanes2>(2 * static_cast<std::size_t>(k));
+    });
+  else
+    for_each_element(range, 1, [&](std::size_t e) { f.template operator()<double>(e); });
+}
+
 // Taylor predictor: r_k ← Σ_{j ≥ k} C(j, k) r_j, applied in place as repeated partial sums
 // (the Pascal triangle), with additions only.
-template <int Q, class Range>
-void gear_predict(double* x, double* v, GearHistory& hist, const Range& range, std::size_t comps,
-                  double dt) {
+// Comps unknowns per disk: 2 for positions, 1 for angles.
+template <int Q, std::size_t Comps, class Range>
+void gear_predict(double* x, double* v, GearHistory& hist, const Range& range, double dt) {
   std::array<double*, Q> col{};
   for (int k = 2; k < Q; ++k)
     col[static_cast<std::size_t>(k)] = hist.higher[static_cast<std::size_t>(k - 2)].data();
   const double inv_dt = 1.0 / dt;
-  for_each_element(range, comps, [&](std::size_t e) {
-    std::array<double, Q> s{};
-    s[0] = x[e];
-    s[1] = v[e] * dt;
+  for_each_lane_group<Comps>(range, [&]<class T>(std::size_t e) {
+    std::array<T, Q> s;
+    s[0] = load_lanes<T>(x + e);
+    s[1] = load_lanes<T>(v + e) * dt;
     for (int k = 2; k < Q; ++k)
-      s[static_cast<std::size_t>(k)] = col[static_cast<std::size_t>(k)][e];
+      s[static_cast<std::size_t>(k)] = load_lanes<T>(col[static_cast<std::size_t>(k)] + e);
     for (int k = 0; k < Q - 1; ++k)
       for (int j = Q - 2; j >= k; --j)
         s[static_cast<std::size_t>(j)] += s[static_cast<std::size_t>(j + 1)];
-    x[e] = s[0];
-    v[e] = s[1] * inv_dt;
+    store_lanes<T>(x + e, s[0]);
+    store_lanes<T>(v + e, s[1] * inv_dt);
     for (int k = 2; k < Q; ++k)
-      col[static_cast<std::size_t>(k)][e] = s[static_cast<std::size_t>(k)];
+      store_lanes<T>(col[static_cast<std::size_t>(k)] + e, s[static_cast<std::size_t>(k)]);
   });
 }
 
-// Corrector: Δ = a dt²/2 − r_2^p; r_k ← r_k^p + c_k Δ. accel(e) is the acceleration of unknown e
-// from the forces evaluated at the predicted positions and velocities.
-template <int Q, class Range, class Accel>
-void gear_correct(double* x, double* v, GearHistory& hist, const Range& range, std::size_t comps,
-                  double dt, Accel accel) {
+// Corrector: Δ = a dt²/2 − r_2^p; r_k ← r_k^p + c_k Δ. accel<T>(e) is the acceleration of the
+// unknowns from e on (as load_lanes) from the forces at the predicted positions and velocities.
+template <int Q, std::size_t Comps, class Range, class Accel>
+void gear_correct(double* x, double* v, GearHistory& hist, const Range& range, double dt,
+                  Accel accel) {
   constexpr auto c = gear_coefficients<Q>();
   double* r2 = hist.higher[0].data();
   std::array<double*, Q> col{};
@@ -84,12 +98,14 @@ void gear_correct(double* x, double* v, GearHistory& hist, const Range& range, s
     col[static_cast<std::size_t>(k)] = hist.higher[static_cast<std::size_t>(k - 2)].data();
   const double half_dt2 = 0.5 * dt * dt;
   const double c1_over_dt = c[1] / dt;
-  for_each_element(range, comps, [&](std::size_t e) {
-    const double delta = accel(e) * half_dt2 - r2[e];
-    x[e] += c[0] * delta;
-    v[e] += c1_over_dt * delta;
-    for (int k = 2; k < Q; ++k)
-      col[static_cast<std::size_t>(k)][e] += c[static_cast<std::size_t>(k)] * delta;
+  for_each_lane_group<Comps>(range, [&]<class T>(std::size_t e) {
+    const T delta = accel.template operator()<T>(e) * half_dt2 - load_lanes<T>(r2 + e);
+    store_lanes<T>(x + e, load_lanes<T>(x + e) + c[0] * delta);
+    store_lanes<T>(v + e, load_lanes<T>(v + e) + c1_over_dt * delta);
+    for (int k = 2; k < Q; ++k) {
+      double* h = col[static_cast<std::size_t>(k)] + e;
+      store_lanes<T>(h, load_lanes<T>(h) + c[static_cast<std::size_t>(k)] * delta);
+    }
   });
 }
 

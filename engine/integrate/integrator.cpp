@@ -65,15 +65,19 @@ void with_values(int q, F&& f) {
   }
 }
 
-template <class Range>
+template <std::size_t Comps, class Range>
 void verlet_half_kick(double* v, const double* f, const double* inv_m, const Range& range,
-                      std::size_t comps, double half_dt) {
-  for_each_element(range, comps, [&](std::size_t e) { v[e] += half_dt * f[e] * inv_m[e / comps]; });
+                      double half_dt) {
+  for_each_lane_group<Comps>(range, [&]<class T>(std::size_t e) {
+    store_lanes<T>(v + e, load_lanes<T>(v + e) + half_dt * load_lanes<T>(f + e) * inv_m[e / Comps]);
+  });
 }
 
-template <class Range>
-void verlet_drift(double* x, const double* v, const Range& range, std::size_t comps, double dt) {
-  for_each_element(range, comps, [&](std::size_t e) { x[e] += dt * v[e]; });
+template <std::size_t Comps, class Range>
+void verlet_drift(double* x, const double* v, const Range& range, double dt) {
+  for_each_lane_group<Comps>(range, [&]<class T>(std::size_t e) {
+    store_lanes<T>(x + e, load_lanes<T>(x + e) + dt * load_lanes<T>(v + e));
+  });
 }
 }  // namespace
 
@@ -85,45 +89,47 @@ void Integrator::zero_history(std::int32_t disk) {
 template <class Range>
 void Integrator::predict(Disks& d, Spins* spins, const Range& range) {
   if (choice_.kind == IntegratorKind::verlet) {
-    verlet_half_kick(d.velocity.data(), d.force.data(), d.inv_mass.data(), range, 2, 0.5 * dt_);
-    verlet_drift(d.position.data(), d.velocity.data(), range, 2, dt_);
+    verlet_half_kick<2>(d.velocity.data(), d.force.data(), d.inv_mass.data(), range, 0.5 * dt_);
+    verlet_drift<2>(d.position.data(), d.velocity.data(), range, dt_);
     if (spins) {
-      verlet_half_kick(spins->omega.data(), spins->torque.data(), spins->inv_inertia.data(), range,
-                       1, 0.5 * dt_);
-      verlet_drift(spins->angle.data(), spins->omega.data(), range, 1, dt_);
+      verlet_half_kick<1>(spins->omega.data(), spins->torque.data(), spins->inv_inertia.data(),
+                          range, 0.5 * dt_);
+      verlet_drift<1>(spins->angle.data(), spins->omega.data(), range, dt_);
     }
     return;
   }
   with_values(choice_.translation_values, [&](auto q) {
-    gear_predict<q()>(d.position.data(), d.velocity.data(), translation_, range, 2, dt_);
+    gear_predict<q(), 2>(d.position.data(), d.velocity.data(), translation_, range, dt_);
   });
   if (spins)
     with_values(choice_.rotation_values, [&](auto q) {
-      gear_predict<q()>(spins->angle.data(), spins->omega.data(), rotation_, range, 1, dt_);
+      gear_predict<q(), 1>(spins->angle.data(), spins->omega.data(), rotation_, range, dt_);
     });
 }
 
 template <class Range>
 void Integrator::correct(Disks& d, Spins* spins, const Range& range) {
   if (choice_.kind == IntegratorKind::verlet) {
-    verlet_half_kick(d.velocity.data(), d.force.data(), d.inv_mass.data(), range, 2, 0.5 * dt_);
+    verlet_half_kick<2>(d.velocity.data(), d.force.data(), d.inv_mass.data(), range, 0.5 * dt_);
     if (spins)
-      verlet_half_kick(spins->omega.data(), spins->torque.data(), spins->inv_inertia.data(), range,
-                       1, 0.5 * dt_);
+      verlet_half_kick<1>(spins->omega.data(), spins->torque.data(), spins->inv_inertia.data(),
+                          range, 0.5 * dt_);
     return;
   }
   const double* f = d.force.data();
   const double* inv_m = d.inv_mass.data();
   with_values(choice_.translation_values, [&](auto q) {
-    gear_correct<q()>(d.position.data(), d.velocity.data(), translation_, range, 2, dt_,
-                      [&](std::size_t e) { return f[e] * inv_m[e >> 1]; });
+    gear_correct<q(), 2>(
+        d.position.data(), d.velocity.data(), translation_, range, dt_,
+        [&]<class T>(std::size_t e) { return load_lanes<T>(f + e) * inv_m[e >> 1]; });
   });
   if (spins) {
     const double* tau = spins->torque.data();
     const double* inv_i = spins->inv_inertia.data();
     with_values(choice_.rotation_values, [&](auto q) {
-      gear_correct<q()>(spins->angle.data(), spins->omega.data(), rotation_, range, 1, dt_,
-                        [&](std::size_t e) { return tau[e] * inv_i[e]; });
+      gear_correct<q(), 1>(
+          spins->angle.data(), spins->omega.data(), rotation_, range, dt_,
+          [&]<class T>(std::size_t e) { return load_lanes<T>(tau + e) * inv_i[e]; });
     });
   }
 }

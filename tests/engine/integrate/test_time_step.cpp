@@ -67,9 +67,9 @@ double grow(const PairKind& k, double dt, int steps) {
   double x = 1, v = 0;
   const double w2 = k.stiffness / k.effective_mass;
   for (int s = 0; s < steps; ++s) {
-    gear_predict<Q>(&x, &v, h, AllDisks{1}, 1, dt);
+    gear_predict<Q, 1>(&x, &v, h, AllDisks{1}, dt);
     const double a = -w2 * x - k.damping_rate * v;
-    gear_correct<Q>(&x, &v, h, AllDisks{1}, 1, dt, [&](std::size_t) { return a; });
+    gear_correct<Q, 1>(&x, &v, h, AllDisks{1}, dt, [&]<class>(std::size_t) { return a; });
   }
   return std::hypot(x, v * dt);
 }
