@@ -11,6 +11,7 @@
 #include "engine/effects/effect_context.hpp"
 #include "engine/integrate/time_step.hpp"
 #include "engine/state/disk_range.hpp"
+#include "engine/state/lanes.hpp"
 #include "engine/state/material.hpp"
 #include "engine/state/world.hpp"
 
@@ -84,17 +85,21 @@ struct GrainSprings {
   static void add_range(World& w, const Material& mat, std::size_t first, std::size_t last) {
     auto& d = w.disks;
     const auto& s = w.springs;
+    const double* x = d.position.data();
+    const double* v = d.velocity.data();
+    double* force = d.force.data();
     for (std::size_t k = first; k < last; ++k) {
-      const auto i = s.first[k], j = s.second[k];
-      const Eigen::Vector2d dx = d.position.col(i) - d.position.col(j);
-      const double dist = dx.norm();
+      const auto i = 2 * static_cast<std::size_t>(s.first[k]),
+                 j = 2 * static_cast<std::size_t>(s.second[k]);
+      const Lanes2 dx = Lanes2::load(x + i) - Lanes2::load(x + j);
+      const double dist = std::sqrt(dot(dx, dx));
       if (!(dist > 0)) continue;  // coincident disks of one grain: no axis, no force
-      const Eigen::Vector2d n = dx / dist;
-      const double rate = (d.velocity.col(i) - d.velocity.col(j)).dot(n);
+      const Lanes2 n = dx / dist;
+      const double rate = dot(Lanes2::load(v + i) - Lanes2::load(v + j), n);
       const double f = mat.spring_stiffness * (s.rest_length[k] - dist) -
                        mat.spring_damping * s.effective_mass[k] * rate;
-      d.force.col(i) += f * n;
-      d.force.col(j) -= f * n;
+      (Lanes2::load(force + i) + f * n).store(force + i);
+      (Lanes2::load(force + j) - f * n).store(force + j);
     }
   }
 };

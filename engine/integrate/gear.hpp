@@ -7,7 +7,7 @@
 #include <cstddef>
 #include <vector>
 
-#include "engine/integrate/lanes.hpp"
+#include "engine/state/lanes.hpp"
 #include "engine/state/disk_range.hpp"
 
 namespace sandpile {
