@@ -14,6 +14,8 @@ option(SANDPILE_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanit
 option(SANDPILE_MPI "Build the MPI task farm (sandpile run --mpi)" ON)
 option(SANDPILE_TESTS "Build the test suite" ON)
 option(SANDPILE_BENCH "Build the Google Benchmark micro-benchmarks" ON)
+option(SANDPILE_SLOW_TEST_TARGETS
+  "Build the test executables every test of which is slow or needs a cluster (tests/physics, test_slurm)" ON)
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(GSL REQUIRED)

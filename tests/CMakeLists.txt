@@ -14,7 +14,13 @@ function(sandpile_add_test name)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "${T_LABELS}")
 endfunction()
 
-foreach(area engine golden physics stability analysis sweep)
+# The sanitize preset leaves out tests/physics (whole piles, all labelled slow), which it would
+# build only to skip.
+set(areas engine golden stability analysis sweep)
+if(SANDPILE_SLOW_TEST_TARGETS)
+  list(APPEND areas physics)
+endif()
+foreach(area ${areas})
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/CMakeLists.txt)
     add_subdirectory(${area})
   endif()
