@@ -7,8 +7,8 @@
 #include <cstddef>
 #include <vector>
 
-#include "engine/state/lanes.hpp"
 #include "engine/state/disk_range.hpp"
+#include "engine/state/lanes.hpp"
 
 namespace sandpile {
 
