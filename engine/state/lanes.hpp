@@ -1,5 +1,5 @@
 // The x and y of one disk as one value (one SSE2 register on x86-64, which every x86-64 has),
-// so that the integrators and the pair loops update both coordinates with one instruction.
+// so that the integrators and the spring loop update both coordinates with one instruction.
 // Each lane gets exactly the operations a scalar loop would do, in the same order: the results
 // are the same bits.
 #pragma once

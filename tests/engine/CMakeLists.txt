@@ -9,6 +9,7 @@ sandpile_add_test(test_engine
     effects/test_wake_rules.cpp
     effects/test_waking.cpp
     integrate/test_conservation.cpp
+    integrate/test_gear_lanes.cpp
     integrate/test_time_step.cpp
     measure/test_drop_csv.cpp
     measure/test_measure.cpp
