@@ -41,7 +41,8 @@ template <int Q>
 void expect_lanes_equal_scalar() {
   const std::size_t disks = 37;
   const double dt = 1.46e-6;
-  Unknowns pairs = random_unknowns(Q, disks), scalar = pairs;
+  const Unknowns before = random_unknowns(Q, disks);
+  Unknowns pairs = before, scalar = before;
   // Every other disk, as the awake list of a scene with sleeping would give them.
   std::vector<std::int32_t> list;
   std::vector<std::uint8_t> left_out(disks, 1);
@@ -66,9 +67,14 @@ void expect_lanes_equal_scalar() {
   EXPECT_TRUE(same_bits(pairs.v, scalar.v));
   for (std::size_t k = 0; k < pairs.hist.higher.size(); ++k)
     EXPECT_TRUE(same_bits(pairs.hist.higher[k], scalar.hist.higher[k])) << "r_" << k + 2;
-  // The disks left out were not touched.
-  const Unknowns before = random_unknowns(Q, disks);
-  EXPECT_EQ(pairs.x[2], before.x[2]);
+  // The disks left out (the odd ones) were not touched.
+  for (std::size_t e = 0; e < 2 * disks; ++e) {
+    if ((e / 2) % 2 == 0) continue;
+    EXPECT_EQ(pairs.x[e], before.x[e]) << "element " << e;
+    EXPECT_EQ(pairs.v[e], before.v[e]) << "element " << e;
+    for (std::size_t k = 0; k < pairs.hist.higher.size(); ++k)
+      EXPECT_EQ(pairs.hist.higher[k][e], before.hist.higher[k][e]) << "element " << e;
+  }
   EXPECT_NE(pairs.x[0], before.x[0]);
 }
 
