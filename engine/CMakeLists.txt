@@ -8,6 +8,8 @@ add_library(sandpile_engine STATIC
   state/grain_geometry.cpp
   state/snapshot_of.cpp
   neighbors/verlet_list.cpp
+  parallel/worker_team.cpp
+  parallel/pair_adjacency.cpp
   effects/sleep_state.cpp
   integrate/integrator.cpp
   integrate/time_step.cpp
@@ -35,7 +37,7 @@ add_library(sandpile_engine STATIC
 set_source_files_properties(scene/catalogue_awake.cpp scene/catalogue_sleeping.cpp
                             integrate/time_step.cpp PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
 target_include_directories(sandpile_engine PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(sandpile_engine PUBLIC Eigen3::Eigen GSL::gsl fmt::fmt tomlplusplus::tomlplusplus
+target_link_libraries(sandpile_engine PUBLIC Eigen3::Eigen GSL::gsl fmt::fmt tomlplusplus::tomlplusplus Threads::Threads
                       PRIVATE sandpile_warnings)
 target_compile_definitions(sandpile_engine PUBLIC EIGEN_NO_DEBUG)
 

@@ -8,10 +8,14 @@
 
 namespace sandpile {
 
+class WorkerTeam;
+struct SplitContactScratch;
+
 // One evaluation of the forces: the state, the scene (Config is SceneConfig; a parameter so
 // that effects do not depend on the scene's data type), the neighbour lists, the disks and
 // grains that move (AllDisks/AllGrains, or the awake ones) and the hook that watches every
-// contact (sleeping's wake test, or nothing).
+// contact (sleeping's wake test, or nothing), and the team of threads the loops may share
+// (one thread by default; engine/parallel/worker_team.hpp).
 template <class Laws_, class Config, class DiskRange, class GrainRange, class Hook>
 struct ForceContext {
   using Laws = Laws_;
@@ -23,6 +27,8 @@ struct ForceContext {
   DiskRange disks;
   GrainRange grains;
   Hook& contact_hook;
+  WorkerTeam& team;
+  SplitContactScratch& split_contacts;
 };
 
 template <class Config>

@@ -10,6 +10,7 @@
 #include "engine/effects/effect.hpp"
 #include "engine/effects/effect_context.hpp"
 #include "engine/integrate/time_step.hpp"
+#include "engine/parallel/worker_team.hpp"
 #include "engine/state/disk_range.hpp"
 #include "engine/state/lanes.hpp"
 #include "engine/state/material.hpp"
@@ -34,7 +35,10 @@ struct GrainSprings {
   // The springs of the moving grains.
   template <class Ctx>
   static void add_forces(Ctx& ctx) {
-    add(ctx.world, ctx.config.material, ctx.grains);
+    if (ctx.team.shares(ctx.world.springs.size()))
+      add_sliced(ctx.world, ctx.config.material, ctx.grains, ctx.team);
+    else
+      add(ctx.world, ctx.config.material, ctx.grains);
   }
 
   // F = α (C − d) − γ_sp m_eff ḋ along (x_i − x_j)/d: pushes apart when compressed.
@@ -47,6 +51,28 @@ struct GrainSprings {
       add_range(w, mat, static_cast<std::size_t>(gr.first_spring),
                 static_cast<std::size_t>(gr.first_spring + gr.spring_count));
     }
+  }
+
+  // A grain's springs join its own disks only, and lie together in the list (in grain order),
+  // so the grains can be shared out among threads and every disk still gets its springs'
+  // forces in the serial order.
+  static void add_sliced(World& w, const Material& mat, const AllGrains& grains, WorkerTeam& team) {
+    team.run(static_cast<std::size_t>(grains.count), [&](std::size_t b, std::size_t e, int) {
+      if (b == e) return;
+      const auto& last = w.grains[e - 1];
+      add_range(w, mat, static_cast<std::size_t>(w.grains[b].first_spring),
+                static_cast<std::size_t>(last.first_spring + last.spring_count));
+    });
+  }
+  static void add_sliced(World& w, const Material& mat, const ListedGrains& grains,
+                         WorkerTeam& team) {
+    team.run(grains.list->size(), [&](std::size_t b, std::size_t e, int) {
+      for (std::size_t a = b; a < e; ++a) {
+        const auto& gr = w.grains[static_cast<std::size_t>((*grains.list)[a])];
+        add_range(w, mat, static_cast<std::size_t>(gr.first_spring),
+                  static_cast<std::size_t>(gr.first_spring + gr.spring_count));
+      }
+    });
   }
 
   // ½ α (C − d)² per spring.

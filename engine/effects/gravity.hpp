@@ -4,6 +4,7 @@
 
 #include <string_view>
 
+#include "engine/parallel/worker_team.hpp"
 #include "engine/state/disk_range.hpp"
 #include "engine/state/material.hpp"
 #include "engine/state/world.hpp"
@@ -19,13 +20,19 @@ struct Gravity {
   static void start_forces(Ctx& ctx) {
     auto& d = ctx.world.disks;
     const double g = ctx.config.material.gravity;
-    if constexpr (covers_all_disks<decltype(ctx.disks)>) {
+    auto set = [&](const auto& disks) {
+      for_each_disk(disks, [&](std::int32_t k) {
+        d.force.col(k) = Eigen::Vector2d{0, -g * d.mass[k]};
+      });
+    };
+    if (ctx.team.shares(ctx.disks.size())) {
+      ctx.team.run(ctx.disks.size(),
+                   [&](std::size_t b, std::size_t e, int) { set(slice_of(ctx.disks, b, e)); });
+    } else if constexpr (covers_all_disks<decltype(ctx.disks)>) {
       d.force.row(0).setZero();
       d.force.row(1) = -g * d.mass.matrix().transpose();
     } else {
-      for_each_disk(ctx.disks, [&](std::int32_t k) {
-        d.force.col(k) = Eigen::Vector2d{0, -g * d.mass[k]};
-      });
+      set(ctx.disks);
     }
   }
 

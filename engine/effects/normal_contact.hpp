@@ -12,6 +12,7 @@
 #include "engine/effects/effect_context.hpp"
 #include "engine/integrate/time_step.hpp"
 #include "engine/neighbors/overlapping_pairs.hpp"
+#include "engine/parallel/split_disk_contacts.hpp"
 #include "engine/state/material.hpp"
 
 namespace sandpile {
@@ -30,8 +31,13 @@ struct NormalContact {
   // The disk pairs of the Verlet list, through all the scene's pair laws at once.
   template <class Ctx>
   static void add_forces(Ctx& ctx) {
-    add_disk_contacts<typename Ctx::Laws>(ctx.world.disks, ctx.spins, ctx.config.material,
-                                          ctx.neighbors.pairs(), ctx.guard, ctx.contact_hook);
+    if (ctx.team.shares(ctx.neighbors.pairs().size()))
+      add_disk_contacts_split<typename Ctx::Laws>(ctx.world.disks, ctx.spins, ctx.config.material,
+                                                  ctx.neighbors, ctx.guard, ctx.contact_hook,
+                                                  ctx.team, ctx.split_contacts);
+    else
+      add_disk_contacts<typename Ctx::Laws>(ctx.world.disks, ctx.spins, ctx.config.material,
+                                            ctx.neighbors.pairs(), ctx.guard, ctx.contact_hook);
   }
 
   // ½ Y ξ² per overlapping disk pair.

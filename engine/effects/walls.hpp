@@ -9,6 +9,7 @@
 #include "engine/effects/effect_context.hpp"
 #include "engine/effects/pair_laws.hpp"
 #include "engine/integrate/time_step.hpp"
+#include "engine/parallel/guarded_slices.hpp"
 #include "engine/state/disk_range.hpp"
 #include "engine/state/world.hpp"
 
@@ -27,8 +28,10 @@ struct Walls {
 
   template <class Ctx>
   static void add_forces(Ctx& ctx) {
-    add<typename Ctx::Laws>(ctx.world, ctx.spins, ctx.config.material, ctx.config.walls, ctx.guard,
-                            ctx.disks);
+    for_guarded_slices(ctx.team, ctx.disks, ctx.guard, [&](const auto& disks, OverlapGuard& g) {
+      add<typename Ctx::Laws>(ctx.world, ctx.spins, ctx.config.material, ctx.config.walls, g,
+                              disks);
+    });
   }
 
   template <class Laws, class Range>

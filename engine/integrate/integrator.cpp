@@ -138,5 +138,9 @@ template void Integrator::predict(Disks&, Spins*, const AllDisks&);
 template void Integrator::predict(Disks&, Spins*, const ListedDisks&);
 template void Integrator::correct(Disks&, Spins*, const AllDisks&);
 template void Integrator::correct(Disks&, Spins*, const ListedDisks&);
+template void Integrator::predict(Disks&, Spins*, const DiskInterval&);
+template void Integrator::predict(Disks&, Spins*, const ListedSlice&);
+template void Integrator::correct(Disks&, Spins*, const DiskInterval&);
+template void Integrator::correct(Disks&, Spins*, const ListedSlice&);
 
 }  // namespace sandpile

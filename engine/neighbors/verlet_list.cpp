@@ -4,18 +4,35 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "engine/parallel/worker_team.hpp"
+
 namespace sandpile {
 
 template <class Moving>
-bool VerletList::update(const World& world, bool with_platform, const Moving& moving) {
+bool VerletList::update(const World& world, bool with_platform, const Moving& moving,
+                        WorkerTeam* team) {
   const auto& x = world.disks.position;
   bool need = !valid_ || x.cols() != reference_.cols();
   if (!need) {
     const double limit = 0.25 * skin_ * skin_;
+    auto worst_of = [&](const auto& range) {
+      double worst = 0;
+      for_each_disk(range, [&](std::int32_t k) {
+        worst = std::max(worst, (x.col(k) - reference_.col(k)).squaredNorm());
+      });
+      return worst;
+    };
     double worst = 0;
-    for_each_disk(moving, [&](std::int32_t k) {
-      worst = std::max(worst, (x.col(k) - reference_.col(k)).squaredNorm());
-    });
+    if (team == nullptr || !team->shares(moving.size())) {
+      worst = worst_of(moving);
+    } else {
+      // A maximum is the same in any order, so the slices give the serial loop's value.
+      slice_worst_.assign(static_cast<std::size_t>(team->size()), 0.0);
+      team->run(moving.size(), [&](std::size_t b, std::size_t e, int s) {
+        slice_worst_[static_cast<std::size_t>(s)] = worst_of(slice_of(moving, b, e));
+      });
+      for (const double w : slice_worst_) worst = std::max(worst, w);
+    }
     // NaN compares false everywhere: catch it here, where every position is read anyway.
     finite_ = std::isfinite(worst);
     need = !(worst <= limit);
@@ -31,6 +48,7 @@ bool VerletList::bin(const World& world) {
   reference_ = d.position;
   valid_ = true;
   ++rebuilds_;
+  ++pairs_version_;
   pairs_.clear();
   platform_pairs_.clear();
   finite_ = d.position.allFinite();
@@ -189,6 +207,7 @@ void VerletList::set_fixed_body_masses(const World& world, const ListedDisks& aw
 
 void VerletList::drop_sleeping(const ListedDisks& awake) {
   if (!valid_) return;
+  ++pairs_version_;
   std::size_t out = 0;
   for (std::size_t p = 0; p < pairs_.size(); ++p) {
     const auto i = pairs_.first[p], j = pairs_.second[p];
@@ -216,6 +235,7 @@ void VerletList::add_woken(const World& world, bool with_platform,
                            const std::vector<std::int32_t>& woken, const ListedDisks& awake) {
   // A build that has not happened yet, or is due (new disks), finds the pairs by itself.
   if (!valid_ || world.disks.size() != reference_.cols()) return;
+  ++pairs_version_;
   woken_flag_.resize(static_cast<std::size_t>(world.disks.size()), 0);  // all zero between calls
   for (const auto k : woken) woken_flag_[static_cast<std::size_t>(k)] = 1;
   for (const auto k : woken) {
@@ -230,7 +250,7 @@ void VerletList::add_woken(const World& world, bool with_platform,
   for (const auto k : woken) woken_flag_[static_cast<std::size_t>(k)] = 0;
 }
 
-template bool VerletList::update(const World&, bool, const AllDisks&);
-template bool VerletList::update(const World&, bool, const ListedDisks&);
+template bool VerletList::update(const World&, bool, const AllDisks&, WorkerTeam*);
+template bool VerletList::update(const World&, bool, const ListedDisks&, WorkerTeam*);
 
 }  // namespace sandpile

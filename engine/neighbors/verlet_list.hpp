@@ -13,6 +13,8 @@
 
 namespace sandpile {
 
+class WorkerTeam;
+
 struct PairList {
   std::vector<std::int32_t> first, second;
   std::vector<double> effective_mass;  // kg, m_i m_j/(m_i + m_j), computed once per rebuild
@@ -41,9 +43,10 @@ class VerletList {
   // Rebuilds when forced, when the disk count changed, or when a disk of `moving` moved more
   // than half the skin since the last build. Returns true on a rebuild. `moving` is AllDisks,
   // or with sleeping the awake disks (ListedDisks): only they can move, and pairs of two disks
-  // outside the set are left out.
+  // outside the set are left out. A team of several threads shares the displacement check.
   template <class Moving>
-  bool update(const World& world, bool with_platform, const Moving& moving);
+  bool update(const World& world, bool with_platform, const Moving& moving,
+              WorkerTeam* team = nullptr);
   void invalidate() { valid_ = false; }
 
   // Sleeping, between rebuilds, at a cost of the disks concerned rather than of all N:
@@ -63,6 +66,9 @@ class VerletList {
   const PairList& pairs() const { return pairs_; }
   const PlatformPairList& platform_pairs() const { return platform_pairs_; }
   std::int64_t rebuilds() const { return rebuilds_; }
+  // Changes whenever the disk pairs may have changed (a build, a sleep, a wake): what a copy
+  // of their layout (engine/parallel/pair_adjacency.hpp) checks before it is reused.
+  std::uint64_t pairs_version() const { return pairs_version_; }
   double skin() const { return skin_; }
   // False when the last update() met a NaN or infinite position.
   bool positions_finite() const { return finite_; }
@@ -93,6 +99,8 @@ class VerletList {
   bool valid_ = false;
   bool finite_ = true;
   std::int64_t rebuilds_ = 0;
+  std::uint64_t pairs_version_ = 0;
+  std::vector<double> slice_worst_;  // scratch of update() with a team
   Eigen::Matrix2Xd reference_;
   PairList pairs_;
   PlatformPairList platform_pairs_;

@@ -2,6 +2,7 @@
 // one virtual call per drop event or per batch of steps, never per pair.
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 #include <functional>
 #include <memory>
@@ -56,6 +57,14 @@ class Runner {
   // Called within drop_one at every rest check (every drop.check_interval of simulated time)
   // and once at its end; an empty function watches nothing.
   virtual void watch_drops(DropWatcher watcher) = 0;
+  // Threads inside this pile from now on (1 at first): the step's loops of at least min_share
+  // items are shared by a team of this many threads, and the results are the same bits
+  // whatever the number. Throws std::invalid_argument below 1.
+  void set_threads(int threads) { set_threads(threads, default_min_share); }
+  virtual void set_threads(int threads, std::size_t min_share) = 0;
+  // Shorter loops than this cost more to hand over than they take (engine/parallel/).
+  static constexpr std::size_t default_min_share = 4096;
+  virtual int threads() const = 0;
 
   virtual double kinetic_energy() const = 0;  // J, translational + rotational
   // J: elastic energy of overlaps (disks, platform, walls) and springs, plus m g y.

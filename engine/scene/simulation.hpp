@@ -12,6 +12,8 @@
 #include <string>
 
 #include "engine/effects/sleep_state.hpp"
+#include "engine/parallel/split_disk_contacts.hpp"
+#include "engine/parallel/worker_team.hpp"
 #include "engine/protocol/drop_and_relax.hpp"
 #include "engine/protocol/drop_placement.hpp"
 #include "engine/protocol/explicit_bodies.hpp"
@@ -79,6 +81,11 @@ class Simulation final : public Runner {
 
   DropEvent drop_one() override { return DropAndRelax::run(*this, config_.drop); }
   void watch_drops(DropWatcher watcher) override { watcher_ = std::move(watcher); }
+  using Runner::set_threads;
+  void set_threads(int threads, std::size_t min_share) override {
+    team_ = std::make_unique<WorkerTeam>(threads, min_share);
+  }
+  int threads() const override { return team_->size(); }
 
   double kinetic_energy() const override {
     const auto& d = world_.disks;
@@ -97,10 +104,10 @@ class Simulation final : public Runner {
 
   // The stages of one step.
   void step() {
-    integrator_.predict(world_.disks, spin_ptr(), moving_disks());
+    for_moving_slices([&](const auto& r) { integrator_.predict(world_.disks, spin_ptr(), r); });
     update_neighbors();
     compute_forces();
-    integrator_.correct(world_.disks, spin_ptr(), moving_disks());
+    for_moving_slices([&](const auto& r) { integrator_.correct(world_.disks, spin_ptr(), r); });
     world_.time_s += dt();
     ++steps_;
     if constexpr (sleeping)
@@ -149,6 +156,18 @@ class Simulation final : public Runner {
     else
       return AllGrains{world_.grain_count()};
   }
+  // Calls f with the moving disks, or with each thread's slice of them: the integrator treats
+  // every disk on its own, so slices change nothing but who computes what.
+  template <class F>
+  void for_moving_slices(F&& f) {
+    const auto moving = moving_disks();
+    if (!team_->shares(moving.size())) {
+      f(moving);
+      return;
+    }
+    team_->run(moving.size(),
+               [&](std::size_t b, std::size_t e, int) { f(slice_of(moving, b, e)); });
+  }
   Spins* spin_ptr() {
     if constexpr (spinning)
       return &spins_;
@@ -171,7 +190,7 @@ class Simulation final : public Runner {
   }
 
   void update_neighbors() {
-    const bool rebuilt = neighbors_.update(world_, with_platform, moving_disks());
+    const bool rebuilt = neighbors_.update(world_, with_platform, moving_disks(), team_.get());
     if (!neighbors_.positions_finite()) fail_non_finite();
     if (!rebuilt) return;
     bool changed = false;
@@ -204,7 +223,8 @@ class Simulation final : public Runner {
     auto hook = contact_hook();
     using Ctx = ForceContext<Laws, SceneConfig, decltype(moving_disks()), decltype(moving_grains()),
                              decltype(hook)>;
-    Ctx ctx{world_, spins_, config_, neighbors_, guard_, moving_disks(), moving_grains(), hook};
+    Ctx ctx{world_,         spins_,          config_, neighbors_, guard_,
+            moving_disks(), moving_grains(), hook,    *team_,     split_contacts_};
     fold_forces<S>(ctx);
     throw_if_tripped(guard_, steps_, world_.time_s);
   }
@@ -243,6 +263,8 @@ class Simulation final : public Runner {
   std::int64_t drops_ = 0;
   GrainLoss loss_;
   DropWatcher watcher_;  // a progress display, if any; called once per rest check
+  std::unique_ptr<WorkerTeam> team_ = std::make_unique<WorkerTeam>(1);
+  SplitContactScratch split_contacts_;
 };
 
 }  // namespace sandpile

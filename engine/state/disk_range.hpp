@@ -23,6 +23,28 @@ struct ListedDisks {
   std::size_t size() const { return list->size(); }
 };
 
+// A slice of a range for one thread of a WorkerTeam (engine/parallel/worker_team.hpp): a
+// contiguous block of disks [first, last), or a piece of the awake list.
+struct DiskInterval {
+  std::int32_t first, last;
+  bool contains(std::int32_t k) const { return k >= first && k < last; }
+  std::size_t size() const { return static_cast<std::size_t>(last - first); }
+};
+
+struct ListedSlice {
+  const std::int32_t* first;
+  const std::int32_t* last;
+  std::size_t size() const { return static_cast<std::size_t>(last - first); }
+};
+
+// Items [begin, end) of a range, as a slice.
+inline DiskInterval slice_of(const AllDisks&, std::size_t begin, std::size_t end) {
+  return {static_cast<std::int32_t>(begin), static_cast<std::int32_t>(end)};
+}
+inline ListedSlice slice_of(const ListedDisks& r, std::size_t begin, std::size_t end) {
+  return {r.list->data() + begin, r.list->data() + end};
+}
+
 struct AllGrains {
   std::int32_t count;
 };
@@ -45,6 +67,16 @@ inline void for_each_disk(const ListedDisks& r, F&& f) {
   for (const auto k : *r.list) f(k);
 }
 
+template <class F>
+inline void for_each_disk(const DiskInterval& r, F&& f) {
+  for (std::int32_t k = r.first; k < r.last; ++k) f(k);
+}
+
+template <class F>
+inline void for_each_disk(const ListedSlice& r, F&& f) {
+  for (const auto* k = r.first; k != r.last; ++k) f(*k);
+}
+
 // Elements of per-disk arrays with `comps` components each (2 for positions, 1 for spins).
 template <class F>
 inline void for_each_element(const AllDisks& r, std::size_t comps, F&& f) {
@@ -56,6 +88,18 @@ template <class F>
 inline void for_each_element(const ListedDisks& r, std::size_t comps, F&& f) {
   for (const auto k : *r.list)
     for (std::size_t c = 0; c < comps; ++c) f(static_cast<std::size_t>(k) * comps + c);
+}
+
+template <class F>
+inline void for_each_element(const DiskInterval& r, std::size_t comps, F&& f) {
+  const auto last = static_cast<std::size_t>(r.last) * comps;
+  for (std::size_t e = static_cast<std::size_t>(r.first) * comps; e < last; ++e) f(e);
+}
+
+template <class F>
+inline void for_each_element(const ListedSlice& r, std::size_t comps, F&& f) {
+  for (const auto* k = r.first; k != r.last; ++k)
+    for (std::size_t c = 0; c < comps; ++c) f(static_cast<std::size_t>(*k) * comps + c);
 }
 
 }  // namespace sandpile

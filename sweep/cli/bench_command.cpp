@@ -28,6 +28,7 @@ struct BenchOptions {
   std::string lammps_script;
   bool json = false;
   bool skip_heap = false;
+  int threads = 1;
   SleepingBenchOptions sleeping;
 };
 
@@ -48,6 +49,7 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
 
 void run_box(const BenchOptions& o, std::int64_t n, std::vector<BenchRow>& rows) {
   auto runner = make_runner(box_scene(n, 4928459, o.integrator));
+  runner->set_threads(o.threads);
   auto t0 = std::chrono::steady_clock::now();
   runner->advance(o.steps);
   const double s1 = seconds_since(t0);
@@ -66,6 +68,7 @@ void run_box(const BenchOptions& o, std::int64_t n, std::vector<BenchRow>& rows)
 void run_heap(const BenchOptions& o, std::vector<BenchRow>& rows) {
   auto runner =
       make_runner(heap_scene(o.heap_grains, 7, o.integrator == "verlet" ? "gear6" : o.integrator));
+  runner->set_threads(o.threads);
   DropMeasurement measure(runner->config());
   double disk_steps = 0, seconds = 0;
   std::int64_t steps = 0;
@@ -132,6 +135,9 @@ void register_bench_command(CLI::App& app) {
       "--lammps", o->lammps_script,
       "Also run LAMMPS through this run_bench.sh (e.g. ../shared/peers/lammps/run_bench.sh)");
   cmd->add_flag("--no-heap", o->skip_heap, "Skip the composite heap scene");
+  cmd->add_option("--threads", o->threads,
+                  "Threads inside each scene's pile (results the same whatever the count)")
+      ->check(integer_at_least(1));
   cmd->add_flag("--json", o->json, "JSON output");
   auto* sleeping =
       cmd->add_option("--sleeping", o->sleeping.grains,

@@ -80,6 +80,9 @@ void register_simulate_command(CLI::App& app) {
                   "Drop-and-relax: per-drop CSV (default stdout); missing folders are made");
   cmd->add_option("--grains", opts->grains, "Override [drop] grains")->check(integer_at_least(1));
   cmd->add_flag("--quiet,-q", opts->quiet, "No progress on stderr");
+  cmd->add_option("--threads", opts->threads,
+                  "Threads inside the pile (the same results, bit for bit, whatever the count)")
+      ->check(integer_at_least(1));
   auto* snapshot =
       cmd->add_option("--snapshot", opts->snapshot, "Picture of the final pile (.png or .svg)");
   cmd->add_option("--snapshot-every", opts->snapshot_every,
@@ -100,6 +103,7 @@ void register_simulate_command(CLI::App& app) {
     check_simulate_outputs(config, *opts);
     if (opts->grains) config.drop.grains = *opts->grains;
     auto runner = make_runner(config);
+    runner->set_threads(opts->threads);
     if (config.drops() && !opts->quiet && stderr_takes_escape_codes())
       runner->watch_drops(DropProgressLine(config, stderr));
     if (config.drops())

@@ -29,6 +29,7 @@ struct SimulateOptions {
   std::string dump;                 // particle dump, all frames in one file (.dump or .xyz)
   std::string colour = "grain";
   int width = 1200;
+  int threads = 1;  // inside the one pile; the results are the same bits whatever the count
 };
 
 // Throws CLI::ValidationError (a usage error) for an option the scene's protocol has no use

@@ -1,6 +1,6 @@
 # Tests of the engine, in folders that mirror engine/: the effects (contact laws, sleeping), the
-# integrators and the step, the measures, the protocol (drops, guards, determinism), scene files
-# and the grain state.
+# integrators and the step, the measures, the protocol (drops, guards, determinism), scene files,
+# threads inside a pile and the grain state.
 sandpile_add_test(test_engine
   SOURCES
     effects/test_collision.cpp
@@ -15,6 +15,9 @@ sandpile_add_test(test_engine
     measure/test_measure.cpp
     measure/test_probe_measures.cpp
     measure/test_slope_lines.cpp
+    parallel/test_split_contacts.cpp
+    parallel/test_threads_same_bits.cpp
+    parallel/test_worker_team.cpp
     protocol/test_determinism.cpp
     protocol/test_grow_pile.cpp
     protocol/test_guards.cpp
