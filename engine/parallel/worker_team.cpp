@@ -1,14 +1,37 @@
 #include "engine/parallel/worker_team.hpp"
 
+#include <chrono>
 #include <stdexcept>
 #include <string>
+
+#if defined(__x86_64__) || defined(__i386__)
+#include <immintrin.h>
+#endif
 
 namespace sandpile {
 
 namespace {
-// A step's loops last microseconds to milliseconds: a worker spins this many rounds before it
-// sleeps on the generation counter, so that back-to-back loops do not pay a futex wake each.
-constexpr int spin_rounds = 4000;
+// A step's loops last tens of microseconds to milliseconds, and its slices finish some
+// microseconds apart. A thread that waits spins this long before it sleeps: a sleep costs a
+// futex wake of tens of microseconds (more on a virtual machine), several times per step.
+constexpr auto spin_budget = std::chrono::microseconds(200);
+
+inline void cpu_relax() {
+#if defined(__x86_64__) || defined(__i386__)
+  _mm_pause();
+#endif
+}
+
+// Spins until done() holds or the budget is spent; returns done().
+template <class Done>
+bool spin_until(Done&& done) {
+  const auto until = std::chrono::steady_clock::now() + spin_budget;
+  for (unsigned k = 1;; ++k) {
+    if (done()) return true;
+    cpu_relax();
+    if (k % 64 == 0 && std::chrono::steady_clock::now() > until) return done();
+  }
+}
 }  // namespace
 
 WorkerTeam::WorkerTeam(int threads, std::size_t min_share) : size_(threads), min_share_(min_share) {
@@ -42,11 +65,9 @@ void WorkerTeam::dispatch(std::size_t n, SliceFn fn, void* body) {
   generation_.fetch_add(1, std::memory_order_release);
   generation_.notify_all();
   run_slice(0);
-  for (int spin = 0; pending_.load(std::memory_order_acquire) != 0; ++spin)
-    if (spin > spin_rounds) {
-      int left = pending_.load(std::memory_order_acquire);
-      if (left != 0) pending_.wait(left, std::memory_order_acquire);
-    }
+  if (!spin_until([&] { return pending_.load(std::memory_order_acquire) == 0; }))
+    for (int left; (left = pending_.load(std::memory_order_acquire)) != 0;)
+      pending_.wait(left, std::memory_order_acquire);
   for (auto& e : errors_)
     if (e) {
       auto first = e;
@@ -58,12 +79,10 @@ void WorkerTeam::dispatch(std::size_t n, SliceFn fn, void* body) {
 void WorkerTeam::work(int s) {
   std::uint64_t seen = 0;
   for (;;) {
-    std::uint64_t g = generation_.load(std::memory_order_acquire);
-    for (int spin = 0; g == seen; ++spin) {
-      if (spin > spin_rounds) generation_.wait(seen, std::memory_order_acquire);
-      g = generation_.load(std::memory_order_acquire);
-    }
-    seen = g;
+    if (!spin_until([&] { return generation_.load(std::memory_order_acquire) != seen; }))
+      while (generation_.load(std::memory_order_acquire) == seen)
+        generation_.wait(seen, std::memory_order_acquire);
+    seen = generation_.load(std::memory_order_acquire);
     if (stop_.load(std::memory_order_relaxed)) return;
     run_slice(s);
     if (pending_.fetch_sub(1, std::memory_order_acq_rel) == 1) pending_.notify_one();
