@@ -46,11 +46,7 @@ struct GrainSprings {
     add_range(w, mat, 0, w.springs.size());
   }
   static void add(World& w, const Material& mat, const ListedGrains& grains) {
-    for (const auto g : *grains.list) {
-      const auto& gr = w.grains[static_cast<std::size_t>(g)];
-      add_range(w, mat, static_cast<std::size_t>(gr.first_spring),
-                static_cast<std::size_t>(gr.first_spring + gr.spring_count));
-    }
+    add_grains(w, mat, *grains.list, 0, grains.list->size());
   }
 
   // A grain's springs join its own disks only, and lie together in the list (in grain order),
@@ -66,13 +62,8 @@ struct GrainSprings {
   }
   static void add_sliced(World& w, const Material& mat, const ListedGrains& grains,
                          WorkerTeam& team) {
-    team.run(grains.list->size(), [&](std::size_t b, std::size_t e, int) {
-      for (std::size_t a = b; a < e; ++a) {
-        const auto& gr = w.grains[static_cast<std::size_t>((*grains.list)[a])];
-        add_range(w, mat, static_cast<std::size_t>(gr.first_spring),
-                  static_cast<std::size_t>(gr.first_spring + gr.spring_count));
-      }
-    });
+    team.run(grains.list->size(),
+             [&](std::size_t b, std::size_t e, int) { add_grains(w, mat, *grains.list, b, e); });
   }
 
   // ½ α (C − d)² per spring.
@@ -108,6 +99,15 @@ struct GrainSprings {
   }
 
  private:
+  // The springs of the listed grains list[first] … list[last − 1].
+  static void add_grains(World& w, const Material& mat, const std::vector<std::int32_t>& list,
+                         std::size_t first, std::size_t last) {
+    for (std::size_t a = first; a < last; ++a) {
+      const auto& gr = w.grains[static_cast<std::size_t>(list[a])];
+      add_range(w, mat, static_cast<std::size_t>(gr.first_spring),
+                static_cast<std::size_t>(gr.first_spring + gr.spring_count));
+    }
+  }
   static void add_range(World& w, const Material& mat, std::size_t first, std::size_t last) {
     auto& d = w.disks;
     const auto& s = w.springs;

@@ -50,7 +50,8 @@ struct SimulationState {
       for (const auto& v : h->higher) b += sizeof(double) * v.capacity();
     if constexpr (Sim::spinning)
       b += sizeof(double) * 4 * static_cast<std::size_t>(s.spins_.omega.size());
-    return b + s.neighbors_.memory_bytes();
+    // The two-pass contacts' arrays exist only with a team of threads (empty with one).
+    return b + s.neighbors_.memory_bytes() + s.split_contacts_.memory_bytes();
   }
 
  private:
