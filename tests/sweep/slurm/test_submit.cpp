@@ -3,6 +3,9 @@
 // submit runs again; a failed run is recorded failed and the merge still happens.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <chrono>
+#include <cmath>
 #include <fstream>
 #include <iterator>
 #include <string>
@@ -127,10 +130,12 @@ TEST_F(Submit, FarmUnderSrunEqualsTheSingleProcessRun) {
   EXPECT_EQ(first_difference(contents(dir / "reference-small.sqlite"), contents(db)), "");
 }
 
-// Four runs of 40 grains, about a minute of one core: longer than the time before Slurm's
-// signal, which came 20-29 s into a one-minute limit on the test cluster whatever the lead
-// asked for (slurmctld checks time limits periodically).
-std::string long_study_text() {
+// Runs of 40 grains, as many as make about a minute of one core on this machine: longer than
+// the time before Slurm's signal, which came 20-29 s into a one-minute limit on the test
+// cluster whatever the lead asked for (slurmctld checks time limits periodically). A fixed
+// count does not do: four runs took a minute on one machine and 11 s on another, which then
+// finished before any signal.
+std::string long_study_text(int seeds) {
   return R"(# a study longer than its time limit
 [study]
 name = "long"
@@ -153,12 +158,25 @@ max_time = 0.05
 
 [sweep]
 mode = "grid"
-seeds = { count = 4, base = 1 }
+seeds = { count = )" +
+         std::to_string(seeds) + R"(, base = 1 }
 )";
 }
 
+// The seed count that makes long_study_text about `target` of one core, from one run timed.
+int seeds_for(const TempDir& dir, std::chrono::seconds target) {
+  const auto study = write_file(dir / "calibrate.toml", long_study_text(1));
+  const auto start = std::chrono::steady_clock::now();
+  const ProcessResult r = run_sandpile(
+      {"run", study.string(), "--db", (dir / "calibrate.sqlite").string(), "--threads", "1"}, dir);
+  const std::chrono::duration<double> one = std::chrono::steady_clock::now() - start;
+  EXPECT_EQ(r.exit_code, cli::exit_code::ok) << r.output;
+  return std::clamp(static_cast<int>(std::ceil(target.count() / one.count())), 4, 64);
+}
+
 TEST_F(Submit, TasksStoppedByTheirTimeLimitFinishWhenSubmittedAgain) {
-  const auto study = write_file(dir / "long.toml", long_study_text());
+  const int seeds = seeds_for(dir, std::chrono::seconds(60));
+  const auto study = write_file(dir / "long.toml", long_study_text(seeds));
   const auto db = dir / "results.sqlite";
   std::thread single([&] { reference(study, 1); });
   bool stopped = false;
@@ -178,7 +196,7 @@ TEST_F(Submit, TasksStoppedByTheirTimeLimitFinishWhenSubmittedAgain) {
       if (job.exit_code == cli::exit_code::interrupted_by_sigint) {
         stopped = true;
         // Merged, the stopped round leaves runs to do (pending, from their checkpoints).
-        EXPECT_LT(count(db, "SELECT count(*) FROM runs WHERE status = 'done'"), 4);
+        EXPECT_LT(count(db, "SELECT count(*) FROM runs WHERE status = 'done'"), seeds);
       } else {
         EXPECT_EQ(job.exit_code, cli::exit_code::ok) << job.id;
       }
@@ -188,7 +206,7 @@ TEST_F(Submit, TasksStoppedByTheirTimeLimitFinishWhenSubmittedAgain) {
   EXPECT_TRUE(stopped) << "no task was stopped by its time limit\n"
                        << read_logs(dir / "results.slurm/logs");
   EXPECT_GE(submissions, 2);
-  EXPECT_EQ(count(db, "SELECT count(*) FROM runs WHERE status = 'done'"), 4);
+  EXPECT_EQ(count(db, "SELECT count(*) FROM runs WHERE status = 'done'"), seeds);
   EXPECT_EQ(first_difference(contents(dir / "reference-long.sqlite"), contents(db)), "");
 }
 
