@@ -35,11 +35,12 @@ bool spin_until(Done&& done) {
 }  // namespace
 
 WorkerTeam::WorkerTeam(int threads, std::size_t min_share) : size_(threads), min_share_(min_share) {
-  if (threads < 1)
-    throw std::invalid_argument("threads must be at least 1, got " + std::to_string(threads));
+  if (threads < 1 || threads > max_threads)
+    throw std::invalid_argument("threads must be between 1 and " + std::to_string(max_threads) +
+                                ", got " + std::to_string(threads));
   errors_.resize(static_cast<std::size_t>(threads));
   threads_.reserve(static_cast<std::size_t>(threads - 1));
-  for (int s = 1; s < threads; ++s) threads_.emplace_back([this, s] { work(s); });
+  for (int s = 1; s < threads; ++s) threads_.emplace_back([this] { work(); });
 }
 
 WorkerTeam::~WorkerTeam() {
@@ -57,14 +58,34 @@ void WorkerTeam::run_slice(int s) {
   }
 }
 
+bool WorkerTeam::claim_slices(std::uint64_t generation) {
+  bool ran = false;
+  std::uint64_t c = claim_.load(std::memory_order_acquire);
+  for (;;) {
+    const auto slice = static_cast<int>(c & 0xff);
+    if ((c >> 8) != generation || slice >= size_) return ran;
+    // The acquire of a won claim makes the loop's fn_, body_ and n_ visible; the caller does
+    // not change them before every claimed slice has finished.
+    if (!claim_.compare_exchange_weak(c, c + 1, std::memory_order_acq_rel,
+                                      std::memory_order_acquire))
+      continue;
+    run_slice(slice);
+    ran = true;
+    if (pending_.fetch_sub(1, std::memory_order_acq_rel) == 1) pending_.notify_one();
+    c = claim_.load(std::memory_order_acquire);
+  }
+}
+
 void WorkerTeam::dispatch(std::size_t n, SliceFn fn, void* body) {
   fn_ = fn;
   body_ = body;
   n_ = n;
-  pending_.store(size_ - 1, std::memory_order_relaxed);
-  generation_.fetch_add(1, std::memory_order_release);
+  const std::uint64_t generation = generation_.load(std::memory_order_relaxed) + 1;
+  pending_.store(size_, std::memory_order_relaxed);
+  claim_.store(generation << 8, std::memory_order_release);
+  generation_.store(generation, std::memory_order_release);
   generation_.notify_all();
-  run_slice(0);
+  claim_slices(generation);
   if (!spin_until([&] { return pending_.load(std::memory_order_acquire) == 0; }))
     for (int left; (left = pending_.load(std::memory_order_acquire)) != 0;)
       pending_.wait(left, std::memory_order_acquire);
@@ -76,7 +97,7 @@ void WorkerTeam::dispatch(std::size_t n, SliceFn fn, void* body) {
     }
 }
 
-void WorkerTeam::work(int s) {
+void WorkerTeam::work() {
   std::uint64_t seen = 0;
   for (;;) {
     if (!spin_until([&] { return generation_.load(std::memory_order_acquire) != seen; }))
@@ -84,8 +105,7 @@ void WorkerTeam::work(int s) {
         generation_.wait(seen, std::memory_order_acquire);
     seen = generation_.load(std::memory_order_acquire);
     if (stop_.load(std::memory_order_relaxed)) return;
-    run_slice(s);
-    if (pending_.fetch_sub(1, std::memory_order_acq_rel) == 1) pending_.notify_one();
+    claim_slices(seen);
   }
 }
 

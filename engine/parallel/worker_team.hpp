@@ -5,6 +5,12 @@
 // caller with no thread and no synchronisation at all. A loop too short to pay for the
 // hand-over (a few microseconds) runs whole on the caller too: with the same bits, since
 // nothing depends on the cut.
+//
+// Which thread runs a slice is not fixed: each slice is claimed by whichever thread of the
+// team comes first, the caller included. With more threads than free cores a worker is often
+// not scheduled when a loop starts; had it owned a slice, every loop (several per step) would
+// wait for the kernel to run it, and a pile ran 18 times slower at K = 2 beside one other job.
+// Claimed, its slice is run by the caller and the pile runs at about the speed of one thread.
 #pragma once
 
 #include <atomic>
@@ -19,8 +25,9 @@ namespace sandpile {
 
 class WorkerTeam {
  public:
-  // threads ≥ 1 (the caller is one of them); throws std::invalid_argument otherwise. Loops
-  // of fewer than min_share items are not shared.
+  // 1 ≤ threads ≤ max_threads (the caller is one of them); throws std::invalid_argument
+  // otherwise. Loops of fewer than min_share items are not shared.
+  static constexpr int max_threads = 255;
   explicit WorkerTeam(int threads = 1, std::size_t min_share = 4096);
   ~WorkerTeam();
   WorkerTeam(const WorkerTeam&) = delete;
@@ -54,7 +61,10 @@ class WorkerTeam {
  private:
   using SliceFn = void (*)(void*, std::size_t, std::size_t, int);
   void dispatch(std::size_t n, SliceFn fn, void* body);
-  void work(int s);
+  void work();
+  // Runs the slices of loop `generation` that no thread has claimed yet; false when there
+  // were none left (or that loop is over).
+  bool claim_slices(std::uint64_t generation);
   void run_slice(int s);
 
   int size_;
@@ -66,7 +76,10 @@ class WorkerTeam {
   void* body_ = nullptr;
   std::size_t n_ = 0;
   std::atomic<std::uint64_t> generation_{0};
-  std::atomic<int> pending_{0};
+  // The next slice to claim in its high bits' loop: generation << 8 | slice. A thread that
+  // woke for a loop already over cannot claim a slice of the next one by mistake.
+  std::atomic<std::uint64_t> claim_{0};
+  std::atomic<int> pending_{0};  // slices not yet finished
   std::atomic<bool> stop_{false};
 };
 

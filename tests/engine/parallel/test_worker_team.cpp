@@ -2,8 +2,11 @@
 // an exception in a slice reaches the caller.
 #include <gtest/gtest.h>
 
+#include <sched.h>
+
 #include <atomic>
 #include <stdexcept>
+#include <thread>
 #include <vector>
 
 #include "engine/parallel/worker_team.hpp"
@@ -81,8 +84,34 @@ TEST(WorkerTeam, AnExceptionInASliceIsRethrownByRunTheLowestSliceFirst) {
   EXPECT_EQ(done.load(), 3);
 }
 
-TEST(WorkerTeam, FewerThanOneThreadIsRefused) {
+TEST(WorkerTeam, FewerThanOneThreadOrMoreThanTheMaximumIsRefused) {
   EXPECT_THROW(WorkerTeam(0), std::invalid_argument);
+  EXPECT_THROW(WorkerTeam(WorkerTeam::max_threads + 1), std::invalid_argument);
+}
+
+// With all its threads on one core, a worker is rarely running when a loop starts: the caller
+// then runs the worker's slices itself instead of waiting for the kernel to schedule it.
+TEST(WorkerTeam, SlicesOfAWorkerThatIsNotRunningAreRunByTheCaller) {
+  cpu_set_t before;
+  ASSERT_EQ(sched_getaffinity(0, sizeof before, &before), 0);
+  cpu_set_t one;
+  CPU_ZERO(&one);
+  CPU_SET(sched_getcpu(), &one);
+  ASSERT_EQ(sched_setaffinity(0, sizeof one, &one), 0);  // the team's threads inherit it
+  std::vector<int> by_caller(3, 0);
+  {
+    WorkerTeam team(3, 0);
+    const auto caller = std::this_thread::get_id();
+    std::vector<std::thread::id> ran_on(3);
+    for (int round = 0; round < 200; ++round) {
+      team.run(3, [&](std::size_t, std::size_t, int s) {
+        ran_on[static_cast<std::size_t>(s)] = std::this_thread::get_id();
+      });
+      for (std::size_t s = 0; s < 3; ++s) by_caller[s] += ran_on[s] == caller;
+    }
+  }
+  ASSERT_EQ(sched_setaffinity(0, sizeof before, &before), 0);
+  EXPECT_GT(by_caller[1] + by_caller[2], 0) << "the caller never ran a worker's slice";
 }
 
 }  // namespace
