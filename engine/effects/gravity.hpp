@@ -20,9 +20,15 @@ struct Gravity {
   static void start_forces(Ctx& ctx) {
     auto& d = ctx.world.disks;
     const double g = ctx.config.material.gravity;
+    // Component by component: a Vector2d built and stored whole went through the stack, two
+    // 8-byte stores read back as one 16-byte load that cannot be forwarded; that stall made
+    // this loop a third of a step with two threads.
+    double* f = d.force.data();
+    const double* m = d.mass.data();
     auto set = [&](const auto& disks) {
       for_each_disk(disks, [&](std::int32_t k) {
-        d.force.col(k) = Eigen::Vector2d{0, -g * d.mass[k]};
+        f[2 * k] = 0;
+        f[2 * k + 1] = -g * m[k];
       });
     };
     if (ctx.team.shares(ctx.disks.size())) {
