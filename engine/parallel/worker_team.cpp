@@ -58,19 +58,17 @@ void WorkerTeam::run_slice(int s) {
   }
 }
 
-bool WorkerTeam::claim_slices(std::uint64_t generation) {
-  bool ran = false;
+void WorkerTeam::claim_slices(std::uint64_t generation) {
   std::uint64_t c = claim_.load(std::memory_order_acquire);
   for (;;) {
     const auto slice = static_cast<int>(c & 0xff);
-    if ((c >> 8) != generation || slice >= size_) return ran;
+    if ((c >> 8) != generation || slice >= size_) return;
     // The acquire of a won claim makes the loop's fn_, body_ and n_ visible; the caller does
     // not change them before every claimed slice has finished.
     if (!claim_.compare_exchange_weak(c, c + 1, std::memory_order_acq_rel,
                                       std::memory_order_acquire))
       continue;
     run_slice(slice);
-    ran = true;
     if (pending_.fetch_sub(1, std::memory_order_acq_rel) == 1) pending_.notify_one();
     c = claim_.load(std::memory_order_acquire);
   }

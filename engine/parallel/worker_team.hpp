@@ -62,9 +62,9 @@ class WorkerTeam {
   using SliceFn = void (*)(void*, std::size_t, std::size_t, int);
   void dispatch(std::size_t n, SliceFn fn, void* body);
   void work();
-  // Runs the slices of loop `generation` that no thread has claimed yet; false when there
-  // were none left (or that loop is over).
-  bool claim_slices(std::uint64_t generation);
+  // Runs the slices of loop `generation` that no thread has claimed yet, until none is left
+  // (or that loop is over).
+  void claim_slices(std::uint64_t generation);
   void run_slice(int s);
 
   int size_;

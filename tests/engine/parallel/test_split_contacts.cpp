@@ -24,10 +24,13 @@ struct Recorder {
 };
 
 // 700 disks shaken into a 5 cm × 3 cm box, so that most of them touch two or more others.
+// With signed_zeros, the force and torque sums of two disks in three start at −0.0 or +0.0
+// (gravity of 0 starts a sum at −0.0), where adding a zero for a pair that does not touch
+// must leave the serial loop's sign.
 struct Packing {
   World world;
   Spins spins;
-  explicit Packing(std::uint64_t seed) {
+  explicit Packing(std::uint64_t seed, bool signed_zeros = false) {
     Rng rng(seed, RngStream::platform);
     auto& d = world.disks;
     for (int k = 0; k < 700; ++k) {
@@ -38,6 +41,22 @@ struct Packing {
       d.force.col(i) = Eigen::Vector2d{1e-4 * rng.uniform(), -1e-3 * rng.uniform()};
       spins.append(0.5 * d.mass[i] * r * r, 0, 50 * (rng.uniform() - 0.5));
       spins.torque[i] = 1e-9 * rng.uniform();
+      if (signed_zeros && k % 3 != 2) {
+        const double zero = k % 3 == 0 ? -0.0 : 0.0;
+        d.force.col(i).setConstant(zero);
+        spins.torque[i] = zero;
+      }
+    }
+    // Beside the box, pairs 0.1 mm apart: within the list's skin but not touching, so that
+    // their disks' sums get nothing but the zeros of pairs that do not touch.
+    for (int k = 0; signed_zeros && k < 40; ++k) {
+      const double r = 1.5e-3;
+      const double x = 0.07 + 0.01 * (k / 2) + (k % 2) * (2 * r + 1e-4);
+      const std::int32_t i = d.append({x, 0.01}, r, 2650 * 3.14159 * r * r, 140 + k);
+      d.velocity.col(i).setZero();
+      d.force.col(i).setConstant(-0.0);
+      spins.append(0.5 * d.mass[i] * r * r, 0, 0);
+      spins.torque[i] = -0.0;
     }
   }
 };
@@ -47,8 +66,8 @@ bool equal_bits(const double* a, const double* b, Eigen::Index n) {
 }
 
 template <class Laws>
-void expect_split_equals_serial(double guard_fraction) {
-  Packing serial(3), split(3);
+void expect_split_equals_serial(double guard_fraction, bool signed_zeros = false) {
+  Packing serial(3, signed_zeros), split(3, signed_zeros);
   VerletList list(0.3e-3);
   list.update(serial.world, false, AllDisks{serial.world.disks.size()});
   ASSERT_GT(list.pairs().size(), 1000u);
@@ -63,7 +82,7 @@ void expect_split_equals_serial(double guard_fraction) {
   }
   add_disk_contacts<Laws>(serial.world.disks, s1, mat, list.pairs(), g1, r1);
   for (int threads : {2, 3}) {
-    Packing fresh(3);
+    Packing fresh(3, signed_zeros);
     auto s = s2;
     OverlapGuard g = g2;
     Recorder r;
@@ -92,6 +111,11 @@ TEST(SplitContacts, GiveTheSerialForcesWithoutRotation) {
 
 TEST(SplitContacts, GiveTheSerialForcesAndTorquesWithFriction) {
   expect_split_equals_serial<PairLaws<NormalContact, CoulombFriction>>(10.0);
+}
+
+TEST(SplitContacts, GiveTheSerialSignsOfSumsThatStartAtZero) {
+  expect_split_equals_serial<PairLaws<NormalContact, CoulombFriction>>(10.0, true);
+  expect_split_equals_serial<PairLaws<NormalContact>>(10.0, true);
 }
 
 // Many pairs overlap beyond a tight guard, in every slice: the trip kept is the serial first.
