@@ -5,6 +5,7 @@ add_library(sandpile_analysis STATIC
   discrete_exponential.cpp
   discrete_lognormal.cpp
   discrete_power_law.cpp
+  flank_profile.cpp
   hurwitz_zeta.cpp
   integer_series_file.cpp
   likelihood_ratio.cpp

@@ -9,6 +9,7 @@
 
 #include "analysis/db/slope_ensemble.hpp"
 #include "analysis/reproduce/figure_sections.hpp"
+#include "analysis/reproduce/pile_size_effect.hpp"
 #include "engine/render/pile_picture.hpp"
 #include "sweep/store/schema.hpp"
 #include "sweep/store/snapshot_codec.hpp"
@@ -185,6 +186,8 @@ FigureSection reproduce_fig3(const ReproduceContext& ctx, const std::vector<std:
   auto e = analysis::db::load_slope_ensembles(*reader, selected.runs, transient_fraction);
   if (!e) return missing_section(FigureId::fig3, heading, e.error().message);
   const PileSizes sizes = pile_sizes(ctx.variant);
+  const SizeEffect size_effect =
+      pile_size_effect(ctx, selected.runs, sizes.composite_small, sizes.composite_large);
 
   FigureSection section{FigureId::fig3, heading, "", {}};
   std::string& body = section.body;
@@ -249,8 +252,9 @@ FigureSection reproduce_fig3(const ReproduceContext& ctx, const std::vector<std:
                        interval_text(interval95(difference, difference_error), 2)),
            negligible(interval95(difference, difference_error), slope_resolution_deg),
            fmt::format("criterion: the 95 % interval within ±{}° reproduces, wholly outside it "
-                       "does not",
-                       slope_resolution_deg)});
+                       "does not{}",
+                       slope_resolution_deg,
+                       size_effect.why.empty() ? "" : "; " + size_effect.why)});
       section.rows.push_back({"dΦ/dN, composite grains", "0 (Φ independent of N)",
                               trend_text(eq13.trend), negligible(eq13.trend.ci95, per_grain_margin),
                               "criterion: the 95 % interval within ±" + margin_text +
@@ -277,6 +281,7 @@ FigureSection reproduce_fig3(const ReproduceContext& ctx, const std::vector<std:
   }
   body += "\n" + ctx.plot(spec, "fig3-slope-vs-n", "Fig. 3: slope against grains dropped") + "\n";
   body += "\n" + phi_of_n_part(ctx, *e, spec.caption);
+  body += "\n" + size_effect.markdown;
   return section;
 }
 

@@ -4,6 +4,7 @@
 
 #include <vector>
 
+#include "engine/state/pile_snapshot.hpp"
 #include "engine/state/world.hpp"
 
 namespace sandpile {
@@ -22,6 +23,9 @@ struct SurfaceProfile {
 };
 
 SurfaceProfile surface_profile(const World& world, double axis_x_m, double bin_width_m);
+// The same profile of a stored pile (its positions are measured from the drop axis, x = 0), so
+// that the analysis reads stored heaps as the engine measured them.
+SurfaceProfile surface_profile(const PileSnapshot& snapshot, double bin_width_m);
 
 // The mean top of the platform disks (0 without a platform).
 double platform_base(const World& world);

@@ -7,6 +7,7 @@ sandpile_add_test(analysis_tests
     test_block_average.cpp
     test_discrete_lognormal.cpp
     test_discrete_power_law.cpp
+    test_flank_profile.cpp
     test_hurwitz_zeta.cpp
     test_integer_series_file.cpp
     test_likelihood_ratio.cpp

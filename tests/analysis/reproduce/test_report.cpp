@@ -93,6 +93,35 @@ TEST(Reproduce, TinyReportRegeneratesIdentically) {
   EXPECT_EQ(read(out / "REPORT-ci.md"), first);
 }
 
+// Fig. 3's follow-up of the smaller, steeper pile reads the stored piles of its runs: two seeds
+// of the CI form, whose snapshots at 8 and 16 grains give the stretch table and the reason.
+TEST(Reproduce, Fig3ComparesTheFlanksOfTheStoredPiles) {
+  analysis::testing::TempDir dir;
+  const std::filesystem::path src = SANDPILE_SOURCE_DIR "/studies/paper";
+  const auto studies = dir.path() / "paper";
+  std::filesystem::create_directories(studies / "scenes");
+  std::filesystem::copy_file(src / "scenes/composite_pile.toml",
+                             studies / "scenes/composite_pile.toml");
+  copy_with(src / "ci/fig3_slope_vs_n.toml", studies / "ci/fig3_slope_vs_n.toml",
+            {{"seeds = [1]", "seeds = [1, 2]"}});
+  const auto db = dir.path() / "fig3.sqlite";
+  const auto out = dir.path() / "out";
+  const std::string command = fmt::format(
+      "'{}' reproduce --ci --only fig3 --studies '{}' --db '{}' --out '{}' --threads 2 -q",
+      SANDPILE_BINARY, studies.string(), db.string(), out.string());
+  ASSERT_EQ(std::system(command.c_str()), 0) << command;
+  const std::string report = read(out / "REPORT-ci.md");
+  EXPECT_NE(report.find("### Why a smaller pile is steeper"), std::string::npos) << report;
+  for (const char* row : {"| composite grains | 8 | 2 |", "| composite grains | 16 | 2 |",
+                          "| round grains | 15 | 2 |", "| round grains | 30 | 2 |"})
+    EXPECT_NE(report.find(row), std::string::npos) << row;
+  const auto summary = report.find("| Φ(N = 8) − Φ(N = 16), composite grains |");
+  ASSERT_NE(summary, std::string::npos);
+  const std::string row = report.substr(summary, report.find('\n', summary) - summary);
+  EXPECT_NE(row.find("; why: the "), std::string::npos) << row;
+  EXPECT_NE(row.find("(the middle of the flank, "), std::string::npos) << row;
+}
+
 TEST(Reproduce, UnknownFigureIsRefusedBeforeAnythingRuns) {
   analysis::testing::TempDir dir;
   const auto db = dir.path() / "none.sqlite";

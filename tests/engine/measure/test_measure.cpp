@@ -6,6 +6,7 @@
 
 #include "engine/measure/drop_measurement.hpp"
 #include "engine/state/grain_builder.hpp"
+#include "engine/state/snapshot_of.hpp"
 #include "tests/engine/scene_fixtures.hpp"
 
 namespace sandpile {
@@ -63,6 +64,18 @@ TEST(TriangleHeap, AsymmetricHeapGivesTheRightLeftAndRightValues) {
   EXPECT_NEAR(slope.right.eq13_deg, 30, 0.5);
   EXPECT_NEAR(slope.left.fit_deg, 15, 0.5);
   EXPECT_NEAR(slope.right.fit_deg, 30, 0.5);
+}
+
+// The analysis reads stored piles (analysis/flank_profile.hpp): their profile must be the one
+// the engine measured on the live world, bit for bit.
+TEST(TriangleHeap, AStoredPileHasTheProfileOfItsWorld) {
+  const auto w = triangle_heap(17, 28, 0.05, 0.4e-3);
+  const auto live = surface_profile(w, 0.0, 0.7e-3);
+  const auto stored = surface_profile(snapshot_of(w, nullptr, 1), 0.7e-3);
+  ASSERT_GT(live.right_m.size(), 50u);
+  EXPECT_EQ(stored.base_y_m, live.base_y_m);
+  EXPECT_EQ(stored.right_m, live.right_m);
+  EXPECT_EQ(stored.left_m, live.left_m);
 }
 
 TEST(HeapMass, MassAndCentreOfKnownDisks) {
