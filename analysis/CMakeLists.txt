@@ -2,6 +2,7 @@
 # geometry (shape value, density rule) is the engine's (engine/state/grain_geometry.hpp).
 add_library(sandpile_analysis STATIC
   block_average.cpp
+  contact_overlaps.cpp
   discrete_exponential.cpp
   discrete_lognormal.cpp
   discrete_power_law.cpp

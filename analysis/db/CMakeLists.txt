@@ -9,6 +9,7 @@ add_library(sandpile_analysis_db STATIC
   db_command.cpp
   mass_command.cpp
   mass_series.cpp
+  overlaps_command.cpp
   register_db_analyses.cpp
   results_reader.cpp
   shape_command.cpp

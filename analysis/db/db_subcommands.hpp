@@ -11,6 +11,7 @@ void register_shape_command(CLI::App& analyze, AnalyzeIo io);
 void register_mass_command(CLI::App& analyze, AnalyzeIo io);
 void register_accuracy_command(CLI::App& analyze, AnalyzeIo io);
 void register_sleeping_command(CLI::App& analyze, AnalyzeIo io);
+void register_overlaps_command(CLI::App& analyze, AnalyzeIo io);
 
 // The store-backed source of `analyze avalanches RESULTS.sqlite`.
 AnalysisDatabase avalanche_database();

@@ -15,6 +15,7 @@ void register_analyze_with_database(CLI::App& app, AnalyzeIo io) {
   register_mass_command(*analyze, io);
   register_accuracy_command(*analyze, io);
   register_sleeping_command(*analyze, io);
+  register_overlaps_command(*analyze, io);
 }
 
 }  // namespace sandpile::analysis::db

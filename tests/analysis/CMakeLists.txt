@@ -5,6 +5,7 @@ sandpile_add_test(analysis_tests
   SOURCES
     cli/test_analyze_command.cpp
     test_block_average.cpp
+    test_contact_overlaps.cpp
     test_discrete_lognormal.cpp
     test_discrete_power_law.cpp
     test_flank_profile.cpp

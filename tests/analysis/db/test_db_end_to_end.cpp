@@ -89,5 +89,48 @@ TEST(DbEndToEnd, SleepingPairsTheArmsOfARealComparisonStudy) {
   EXPECT_EQ(testing::number(db, testing::stored("sleeping", "$.sets[1].piles[1].drops")), 8);
 }
 
+// The softer-contacts study of the accuracy study, one seed of 8 grains: a contact ten times
+// softer carries the same weights with about ten times the overlap.
+TEST(DbEndToEnd, OverlapsOfSofterContactsAreDeeper) {
+  testing::TempDir dir;
+  const auto toml = tiny_study(dir.path(), "accuracy/soft_contacts.toml",
+                               {{"../paper/scenes", SANDPILE_SOURCE_DIR "/studies/paper/scenes"},
+                                {"grains = 200", "grains = 8"},
+                                {"snapshots = [200]", "snapshots = [8]"},
+                                {"count = 5", "count = 1"}});
+  const auto db = dir.path() / "tiny.sqlite";
+  run_study(toml, db);
+  const testing::Outcome r = testing::run({"overlaps", db.string()});
+  ASSERT_FALSE(r.threw) << r.err;
+  EXPECT_NE(r.out.find("set 2 (1 runs, means)"), std::string::npos) << r.out;
+  // Sets come in the store's order of runs: find each by its stiffness.
+  const auto set = [&](double y, const char* field) {
+    for (int k = 0; k < 3; ++k)
+      if (testing::number(
+              db, testing::stored("overlaps", fmt::format("$.sets[{}].params.material.Y", k))) == y)
+        return testing::number(db,
+                               testing::stored("overlaps", fmt::format("$.sets[{}].{}", k, field)));
+    ADD_FAILURE() << "no set with Y = " << y;
+    return std::nan("");
+  };
+  EXPECT_GT(set(1e4, "base_mean"), 0);
+  EXPECT_GT(set(1e3, "base_mean"), 5 * set(1e4, "base_mean"));
+  EXPECT_LT(set(1e3, "base_mean"), 20 * set(1e4, "base_mean"));
+  EXPECT_GT(set(3333.333333333333, "mean"), 2 * set(1e4, "mean"));
+  // A study without stored piles is an error that names the database.
+  const auto bare = tiny_study(dir.path(), "accuracy/soft_contacts.toml",
+                               {{"../paper/scenes", SANDPILE_SOURCE_DIR "/studies/paper/scenes"},
+                                {"grains = 200", "grains = 4"},
+                                {"snapshots = [200]", "snapshots = []"},
+                                {"count = 5", "count = 1"}});
+  const auto none = dir.path() / "none.sqlite";
+  run_study(bare, none);
+  const testing::Outcome e = testing::run({"overlaps", none.string()});
+  EXPECT_TRUE(e.threw);
+  EXPECT_NE(e.err.find(none.string() + ": none of the 3 selected runs has a stored pile"),
+            std::string::npos)
+      << e.err;
+}
+
 }  // namespace
 }  // namespace sandpile::analysis::db
