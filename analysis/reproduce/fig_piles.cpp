@@ -245,16 +245,19 @@ FigureSection reproduce_fig3(const ReproduceContext& ctx, const std::vector<std:
            compare_value(eq13.mean, large_error, paper_slope_deg, paper_slope_half_digit),
            fmt::format("line fit of the flank: {}",
                        value_pm(fit.mean, ensemble_error(fit), 2, "°"))});
+      // What the stored piles say about why goes with a difference that is there.
+      const Verdict same =
+          negligible(interval95(difference, difference_error), slope_resolution_deg);
+      const bool explain = same == Verdict::disagree && !size_effect.why.empty();
       section.rows.push_back(
           {fmt::format("Φ(N = {}) − Φ(N = {}), composite grains", small, first.grains),
            "0 (≈ 21° at both)",
            fmt::format("{}, 95 % {}", value_pm(difference, difference_error, 2, "°"),
                        interval_text(interval95(difference, difference_error), 2)),
-           negligible(interval95(difference, difference_error), slope_resolution_deg),
+           same,
            fmt::format("criterion: the 95 % interval within ±{}° reproduces, wholly outside it "
                        "does not{}",
-                       slope_resolution_deg,
-                       size_effect.why.empty() ? "" : "; " + size_effect.why)});
+                       slope_resolution_deg, explain ? "; " + size_effect.why : "")});
       section.rows.push_back({"dΦ/dN, composite grains", "0 (Φ independent of N)",
                               trend_text(eq13.trend), negligible(eq13.trend.ci95, per_grain_margin),
                               "criterion: the 95 % interval within ±" + margin_text +

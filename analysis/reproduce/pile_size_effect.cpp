@@ -263,10 +263,11 @@ SizeEffect pile_size_effect(const ReproduceContext& ctx,
     const std::string flank =
         d > 2 * e    ? "the flank itself is steeper in the smaller piles, not only its top or toe"
         : d < -2 * e ? "the flank itself is flatter in the smaller piles"
-                     : "the middles of the flanks agree within 2σ, so the difference sits at the "
-                       "top or the toe";
+                     : "the middles of the flanks do not differ at 2σ, so the flank itself is "
+                       "not shown to differ";
     out.why = fmt::format("why: {} (the middle of the flank, {}){}", flank, values,
                           avalanche_why.empty() ? "" : "; " + avalanche_why);
+    out.markdown += fmt::format("In short, {}.\n\n", out.why.substr(5));
   }
   return out;
 }

@@ -115,11 +115,15 @@ TEST(Reproduce, Fig3ComparesTheFlanksOfTheStoredPiles) {
   for (const char* row : {"| composite grains | 8 | 2 |", "| composite grains | 16 | 2 |",
                           "| round grains | 15 | 2 |", "| round grains | 30 | 2 |"})
     EXPECT_NE(report.find(row), std::string::npos) << row;
+  EXPECT_NE(report.find("In short, the "), std::string::npos) << report;
+  EXPECT_NE(report.find("(the middle of the flank, "), std::string::npos) << report;
+  // The summary row carries the reason only for a difference that is there.
   const auto summary = report.find("| Φ(N = 8) − Φ(N = 16), composite grains |");
   ASSERT_NE(summary, std::string::npos);
   const std::string row = report.substr(summary, report.find('\n', summary) - summary);
-  EXPECT_NE(row.find("; why: the "), std::string::npos) << row;
-  EXPECT_NE(row.find("(the middle of the flank, "), std::string::npos) << row;
+  EXPECT_EQ(row.find("**not reproduced**") != std::string::npos,
+            row.find("; why: the ") != std::string::npos)
+      << row;
 }
 
 TEST(Reproduce, UnknownFigureIsRefusedBeforeAnythingRuns) {
