@@ -8,7 +8,7 @@
 
 namespace sandpile::analysis::db {
 
-void add_database_options(CLI::App& sub, DatabaseOptions& o) {
+void add_selection_options(CLI::App& sub, DatabaseOptions& o) {
   sub.add_option("database", o.database, "Result database (sandpile run --db FILE)")
       ->required()
       ->check(CLI::ExistingFile);
@@ -16,6 +16,10 @@ void add_database_options(CLI::App& sub, DatabaseOptions& o) {
   sub.add_option("--run", o.runs, "Only these runs (id or unique prefix; repeatable)")
       ->excludes(study);
   sub.add_flag("--json", o.json, "Print the results as JSON");
+}
+
+void add_database_options(CLI::App& sub, DatabaseOptions& o) {
+  add_selection_options(sub, o);
   sub.add_option("--plot", o.plot_prefix,
                  "Prefix of the PNG/SVG plots (default: next to the database)");
   sub.add_flag("--no-plot", o.no_plot, "Write no plots");

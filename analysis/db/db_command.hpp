@@ -25,6 +25,8 @@ struct DatabaseOptions {
   bool no_plot = false;
 };
 
+// The database, --study, --run and --json; add_database_options adds the plot options too.
+void add_selection_options(CLI::App& sub, DatabaseOptions& options);
 void add_database_options(CLI::App& sub, DatabaseOptions& options);
 
 struct Selection {

@@ -117,13 +117,7 @@ void register_overlaps_command(CLI::App& analyze, AnalyzeIo io) {
       "overlaps",
       "Contact overlaps of each run's last stored pile, over all contacts and at the base under "
       "the peak, and per parameter set");
-  sub->add_option("database", options->database, "Result database (sandpile run --db FILE)")
-      ->required()
-      ->check(CLI::ExistingFile);
-  auto* study = sub->add_option("--study", options->study, "Only the done runs of this study");
-  sub->add_option("--run", options->runs, "Only these runs (id or unique prefix; repeatable)")
-      ->excludes(study);
-  sub->add_flag("--json", options->json, "Print the results as JSON");
+  add_selection_options(*sub, *options);  // no plot: the numbers are the result
   sub->callback([options, io] { run(*options, io); });
 }
 

@@ -35,13 +35,21 @@ void copy_with(const std::filesystem::path& from, const std::filesystem::path& t
   std::ofstream(to) << text;
 }
 
+const std::filesystem::path paper_dir = SANDPILE_SOURCE_DIR "/studies/paper";
+
+// A studies directory in dir with the paper's base scene: the figure files go in beside it.
+std::filesystem::path studies_in(const std::filesystem::path& dir) {
+  const auto studies = dir / "paper";
+  std::filesystem::create_directories(studies / "scenes");
+  std::filesystem::copy_file(paper_dir / "scenes/composite_pile.toml",
+                             studies / "scenes/composite_pile.toml");
+  return studies;
+}
+
 TEST(Reproduce, TinyReportRegeneratesIdentically) {
   analysis::testing::TempDir dir;
-  const std::filesystem::path src = SANDPILE_SOURCE_DIR "/studies/paper";
-  const auto studies = dir.path() / "paper";
-  std::filesystem::create_directories(studies / "scenes");
-  std::filesystem::copy_file(src / "scenes/composite_pile.toml",
-                             studies / "scenes/composite_pile.toml");
+  const std::filesystem::path& src = paper_dir;
+  const auto studies = studies_in(dir.path());
   copy_with(src / "ci/fig11_shape.toml", studies / "ci/fig11_shape.toml",
             {{"[2.5, 4, 12]", "[4]"}});
   copy_with(src / "ci/fig11_round.toml", studies / "ci/fig11_round.toml", {});
@@ -97,12 +105,8 @@ TEST(Reproduce, TinyReportRegeneratesIdentically) {
 // of the CI form, whose snapshots at 8 and 16 grains give the stretch table and the reason.
 TEST(Reproduce, Fig3ComparesTheFlanksOfTheStoredPiles) {
   analysis::testing::TempDir dir;
-  const std::filesystem::path src = SANDPILE_SOURCE_DIR "/studies/paper";
-  const auto studies = dir.path() / "paper";
-  std::filesystem::create_directories(studies / "scenes");
-  std::filesystem::copy_file(src / "scenes/composite_pile.toml",
-                             studies / "scenes/composite_pile.toml");
-  copy_with(src / "ci/fig3_slope_vs_n.toml", studies / "ci/fig3_slope_vs_n.toml",
+  const auto studies = studies_in(dir.path());
+  copy_with(paper_dir / "ci/fig3_slope_vs_n.toml", studies / "ci/fig3_slope_vs_n.toml",
             {{"seeds = [1]", "seeds = [1, 2]"}});
   const auto db = dir.path() / "fig3.sqlite";
   const auto out = dir.path() / "out";
