@@ -7,6 +7,7 @@ add_library(sandpile_reproduce STATIC
   fig_platform.cpp
   fig_shape.cpp
   figure_registry.cpp
+  known_reasons.cpp
   pile_size_effect.cpp
   report_parts.cpp
   report_writer.cpp

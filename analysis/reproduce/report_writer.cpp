@@ -5,6 +5,8 @@
 
 #include <fmt/format.h>
 
+#include "analysis/reproduce/known_reasons.hpp"
+
 namespace sandpile::reproduce {
 namespace {
 
@@ -51,9 +53,12 @@ std::string disagreements(const ReportInputs& in) {
   std::string list;
   for (const auto& s : in.sections)
     for (const auto& r : s.rows)
-      if (r.verdict == Verdict::disagree)
-        list += fmt::format("- {}: the paper says {}, we find {}{}.\n", r.quantity, r.paper, r.ours,
-                            r.note.empty() ? "" : fmt::format(" ({})", r.note));
+      if (r.verdict == Verdict::disagree) {
+        const std::string reason = known_reason(in.variant, r.quantity);
+        list += fmt::format("- {}: the paper says {}, we find {}{}.{}\n", r.quantity, r.paper,
+                            r.ours, r.note.empty() ? "" : fmt::format(" ({})", r.note),
+                            reason.empty() ? "" : " What we know of why: " + reason + ".");
+      }
   if (list.empty()) return "\nNo row disagrees with the paper.\n";
   std::string why;
   switch (in.variant) {

@@ -43,6 +43,7 @@ if(TARGET sandpile_reproduce)
     SOURCES
       reproduce/test_agreement.cpp
       reproduce/test_figure_registry.cpp
+      reproduce/test_known_reasons.cpp
       reproduce/test_report.cpp
       reproduce/test_shape_verdicts.cpp
     LIBS sandpile_reproduce
