@@ -47,24 +47,34 @@ template <class Laws, bool WithTangent>
   if (dist2 >= reach * reach) return false;
   const double dist = std::sqrt(dist2);
   // Coincident centres have no normal: pick +x so the result is finite and defined.
-  const Eigen::Vector2d n =
-      dist > 1e-12 * reach ? Eigen::Vector2d{dx / dist, dy / dist} : Eigen::Vector2d{1, 0};
-  const Eigen::Vector2d dv{v[2 * i] - v[2 * j], v[2 * i + 1] - v[2 * j + 1]};
+  const bool apart = dist > 1e-12 * reach;
+  // Component by component, with the operations of Eigen's dot products in their order: built
+  // as a Vector2d from its two quotients, the normal went through the stack as two scalar
+  // stores read back as one packed load, which the CPU cannot forward (a fifth of the loop's
+  // time on the settled bed, perf annotate).
+  const double nx = apart ? dx / dist : 1.0, ny = apart ? dy / dist : 0.0;
+  const double dvx = v[2 * i] - v[2 * j], dvy = v[2 * i + 1] - v[2 * j + 1];
   ContactGeometry& g = c.geometry;
-  g = ContactGeometry{n, reach - dist, dv.dot(n), pairs.effective_mass[p], 0.0};
+  g.normal.x() = nx;
+  g.normal.y() = ny;
+  g.overlap_m = reach - dist;
+  g.normal_speed = dvx * nx + dvy * ny;
+  g.effective_mass = pairs.effective_mass[p];
+  g.tangential_speed = 0.0;
   guard.check(g.overlap_m, d.radius[i], d.radius[j], i, j);
+  // dv·t with t = ẑ × n = (−n_y, n_x).
   if constexpr (Laws::needs_rotation)
     g.tangential_speed =
-        dv.dot(tangent_of(n)) - (d.radius[i] * spins.omega[i] + d.radius[j] * spins.omega[j]);
+        (dvx * -ny + dvy * nx) - (d.radius[i] * spins.omega[i] + d.radius[j] * spins.omega[j]);
   else if constexpr (WithTangent)
-    g.tangential_speed = dv.dot(tangent_of(n));  // for the hook's wake test only
+    g.tangential_speed = dvx * -ny + dvy * nx;  // for the hook's wake test only
   const PairForce pf = Laws::evaluate(g, mat);
   c.force = pf;
-  c.fx = pf.normal * n.x();
-  c.fy = pf.normal * n.y();
+  c.fx = pf.normal * nx;
+  c.fy = pf.normal * ny;
   if constexpr (Laws::needs_rotation) {
-    c.fx -= pf.tangential * n.y();
-    c.fy += pf.tangential * n.x();
+    c.fx -= pf.tangential * ny;
+    c.fy += pf.tangential * nx;
   }
   return true;
 }

@@ -43,7 +43,7 @@ struct GrainSprings {
 
   // F = α (C − d) − γ_sp m_eff ḋ along (x_i − x_j)/d: pushes apart when compressed.
   static void add(World& w, const Material& mat, const AllGrains&) {
-    add_range(w, mat, 0, w.springs.size());
+    for (const auto& gr : w.grains) add_grain(w, mat, gr);
   }
   static void add(World& w, const Material& mat, const ListedGrains& grains) {
     add_grains(w, mat, *grains.list, 0, grains.list->size());
@@ -55,9 +55,7 @@ struct GrainSprings {
   static void add_sliced(World& w, const Material& mat, const AllGrains& grains, WorkerTeam& team) {
     team.run(static_cast<std::size_t>(grains.count), [&](std::size_t b, std::size_t e, int) {
       if (b == e) return;
-      const auto& last = w.grains[e - 1];
-      add_range(w, mat, static_cast<std::size_t>(w.grains[b].first_spring),
-                static_cast<std::size_t>(last.first_spring + last.spring_count));
+      for (std::size_t g = b; g < e; ++g) add_grain(w, mat, w.grains[g]);
     });
   }
   static void add_sliced(World& w, const Material& mat, const ListedGrains& grains,
@@ -102,11 +100,62 @@ struct GrainSprings {
   // The springs of the listed grains list[first] … list[last − 1].
   static void add_grains(World& w, const Material& mat, const std::vector<std::int32_t>& list,
                          std::size_t first, std::size_t last) {
-    for (std::size_t a = first; a < last; ++a) {
-      const auto& gr = w.grains[static_cast<std::size_t>(list[a])];
-      add_range(w, mat, static_cast<std::size_t>(gr.first_spring),
-                static_cast<std::size_t>(gr.first_spring + gr.spring_count));
+    for (std::size_t a = first; a < last; ++a)
+      add_grain(w, mat, w.grains[static_cast<std::size_t>(list[a])]);
+  }
+
+  // Whether the grain's springs are the builder's (grain_builder.hpp): the edges c0–c1, c1–c2,
+  // c2–c3, c3–c0 and then the spokes c0–m … c3–m, m the fifth disk.
+  static bool builder_layout(const Springs& s, const Grain& gr) {
+    if (gr.disk_count != 5 || gr.spring_count != 8) return false;
+    const auto f = static_cast<std::size_t>(gr.first_spring);
+    const auto d = gr.first_disk;
+    for (std::int32_t k = 0; k < 4; ++k) {
+      const auto e = f + static_cast<std::size_t>(k);
+      if (s.first[e] != d + k || s.second[e] != d + (k + 1) % 4) return false;
+      if (s.first[e + 4] != d + k || s.second[e + 4] != d + 4) return false;
     }
+    return true;
+  }
+
+  static void add_grain(World& w, const Material& mat, const Grain& gr) {
+    const auto first = static_cast<std::size_t>(gr.first_spring);
+    if (!builder_layout(w.springs, gr)) {
+      add_range(w, mat, first, first + static_cast<std::size_t>(gr.spring_count));
+      return;
+    }
+    // The five disks' forces stay in registers across the eight springs, which add to them
+    // in the order of add_range: the same bits. Through memory, each spring's update waited
+    // for the store of the one before on the same disk (a third of the springs' time, perf).
+    auto& d = w.disks;
+    const auto& s = w.springs;
+    const double* x = d.position.data() + 2 * static_cast<std::size_t>(gr.first_disk);
+    const double* v = d.velocity.data() + 2 * static_cast<std::size_t>(gr.first_disk);
+    double* force = d.force.data() + 2 * static_cast<std::size_t>(gr.first_disk);
+    Lanes2 f0 = Lanes2::load(force), f1 = Lanes2::load(force + 2), f2 = Lanes2::load(force + 4),
+           f3 = Lanes2::load(force + 6), fm = Lanes2::load(force + 8);
+    const auto spring = [&](std::size_t k, std::size_t a, std::size_t b, Lanes2 & fa, Lanes2 & fb)
+        __attribute__((always_inline)) {
+      const Lanes2 dx = Lanes2::load(x + 2 * a) - Lanes2::load(x + 2 * b);
+      const double dist = std::sqrt(dot(dx, dx));
+      if (!(dist > 0)) return;  // coincident disks of one grain: no axis, no force
+      const Lanes2 n = dx / dist;
+      const double rate = dot(Lanes2::load(v + 2 * a) - Lanes2::load(v + 2 * b), n);
+      const double f = mat.spring_stiffness * (s.rest_length[k] - dist) -
+                       mat.spring_damping * s.effective_mass[k] * rate;
+      fa = fa + f * n;
+      fb = fb - f * n;
+    };
+    spring(first, 0, 1, f0, f1);
+    spring(first + 1, 1, 2, f1, f2);
+    spring(first + 2, 2, 3, f2, f3);
+    spring(first + 3, 3, 0, f3, f0);
+    spring(first + 4, 0, 4, f0, fm);
+    spring(first + 5, 1, 4, f1, fm);
+    spring(first + 6, 2, 4, f2, fm);
+    spring(first + 7, 3, 4, f3, fm);
+    f0.store(force), f1.store(force + 2), f2.store(force + 4), f3.store(force + 6);
+    fm.store(force + 8);
   }
   static void add_range(World& w, const Material& mat, std::size_t first, std::size_t last) {
     auto& d = w.disks;

@@ -45,23 +45,33 @@ struct OverlapGuard {
   }
 };
 
-// Contact of moving disk i with a fixed body (platform disk or wall) along unit normal n
-// (pointing into disk i), given the overlap; r_j is the fixed body's radius (0 for a wall:
-// it does not spin, so its surface speed is zero either way).
+// Contact of moving disk i with a fixed body (platform disk or wall) along the unit normal
+// (nx, ny) (pointing into disk i), given the overlap; r_j is the fixed body's radius (0 for a
+// wall: it does not spin, so its surface speed is zero either way). Component by component, as
+// disk_pair_contact and for the same reason: a normal built as a Vector2d from two quotients
+// is stored as two scalars and read back as one packed load the CPU cannot forward.
 template <class Laws>
 inline void add_fixed_contact(Disks& d, typename Laws::SpinState& spins, const Material& mat,
-                              std::int32_t i, const Eigen::Vector2d& n, double overlap) {
-  const Eigen::Vector2d v = d.velocity.col(i);
-  ContactGeometry g{n, overlap, v.dot(n), d.mass[i], 0.0};
+                              std::int32_t i, double nx, double ny, double overlap) {
+  const double vx = d.velocity(0, i), vy = d.velocity(1, i);
+  ContactGeometry g;
+  g.normal.x() = nx;
+  g.normal.y() = ny;
+  g.overlap_m = overlap;
+  g.normal_speed = vx * nx + vy * ny;
+  g.effective_mass = d.mass[i];
+  g.tangential_speed = 0.0;
   if constexpr (Laws::needs_rotation)
-    g.tangential_speed = v.dot(tangent_of(n)) - d.radius[i] * spins.omega[i];
+    g.tangential_speed = (vx * -ny + vy * nx) - d.radius[i] * spins.omega[i];
   const PairForce f = Laws::evaluate(g, mat);
-  Eigen::Vector2d force = f.normal * n;
+  double fx = f.normal * nx, fy = f.normal * ny;
   if constexpr (Laws::needs_rotation) {
-    force += f.tangential * tangent_of(n);
+    fx += f.tangential * -ny;
+    fy += f.tangential * nx;
     spins.torque[i] -= d.radius[i] * f.tangential;
   }
-  d.force.col(i) += force;
+  d.force(0, i) += fx;
+  d.force(1, i) += fy;
 }
 
 }  // namespace sandpile

@@ -38,10 +38,10 @@ struct PlatformContact {
       const double dist2 = dx * dx + dy * dy;
       if (dist2 >= reach * reach) continue;
       const double dist = std::sqrt(dist2);
-      const Eigen::Vector2d n =
-          dist > 1e-12 * reach ? Eigen::Vector2d{dx / dist, dy / dist} : Eigen::Vector2d{0, 1};
+      const bool apart = dist > 1e-12 * reach;
       guard.check(reach - dist, d.radius[i], pr[q], i, -1);
-      add_fixed_contact<Laws>(d, spins, mat, i, n, reach - dist);
+      add_fixed_contact<Laws>(d, spins, mat, i, apart ? dx / dist : 0.0, apart ? dy / dist : 1.0,
+                              reach - dist);
     }
   }
 

@@ -125,12 +125,9 @@ void SleepState::wake_request(std::int32_t disk, const World& w) {
   wake_.push_back(w.disks.grain[static_cast<std::size_t>(disk)]);
 }
 
-void SleepState::on_contact(std::int32_t i, std::int32_t j, const ContactGeometry& g,
-                            const PairForce& f, const World& w) {
-  const bool si = disk_asleep_[static_cast<std::size_t>(i)] != 0;
-  const bool sj = disk_asleep_[static_cast<std::size_t>(j)] != 0;
-  if (si == sj) return;
-  const auto sleeper = si ? i : j;
+void SleepState::on_awake_sleeper_contact(std::int32_t i, std::int32_t j, const ContactGeometry& g,
+                                          const PairForce& f, const World& w) {
+  const auto sleeper = disk_asleep_[static_cast<std::size_t>(i)] != 0 ? i : j;
   // The sleeping disk's own velocity and spin are zero, so the contact's speeds are the awake
   // disk's: normal_speed negative when it closes in, positive when it leaves.
   if (-g.normal_speed > params_.wake_speed_m_s || g.normal_speed > params_.leave_speed_m_s ||

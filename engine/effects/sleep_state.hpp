@@ -44,8 +44,15 @@ class SleepState {
 
   // The contact hook: an awake disk i hitting, leaving or sliding along sleeping disk j (or
   // the reverse) wakes j's grain.
+  // Inline for the test that leaves most contacts at once (both disks awake): a call per
+  // contact spilled the pair's force to the stack on the settled heap.
   void on_contact(std::int32_t i, std::int32_t j, const ContactGeometry& g, const PairForce& f,
-                  const World& w);
+                  const World& w) {
+    if ((disk_asleep_[static_cast<std::size_t>(i)] != 0) ==
+        (disk_asleep_[static_cast<std::size_t>(j)] != 0))
+      return;
+    on_awake_sleeper_contact(i, j, g, f, w);
+  }
   // Wakes the grains hit during this step; returns true if any woke, and woken_disks() then
   // lists their disks (for VerletList::add_woken).
   bool apply_wakes(World& w, Spins* spins);
@@ -122,6 +129,9 @@ class SleepState {
   std::vector<std::uint8_t> grain_asleep_;
   std::vector<double> quiet_since_;  // s; −1 while the grain moves
   std::vector<std::uint8_t> held_;   // woken by the balance check: kept awake for the drop
+  // on_contact when exactly one of the two disks sleeps.
+  void on_awake_sleeper_contact(std::int32_t i, std::int32_t j, const ContactGeometry& g,
+                                const PairForce& f, const World& w);
   std::vector<std::uint8_t> disk_asleep_;
   std::vector<std::int32_t> awake_disks_, awake_grains_;
   std::vector<std::int32_t> wake_, woken_disks_;

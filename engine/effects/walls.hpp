@@ -42,15 +42,15 @@ struct Walls {
       const double r = d.radius[i], x = d.position(0, i), y = d.position(1, i);
       if (y < r) {
         guard.check(r - y, r, r, i, -1);
-        add_fixed_contact<Laws>(d, spins, mat, i, {0, 1}, r - y);
+        add_fixed_contact<Laws>(d, spins, mat, i, 0.0, 1.0, r - y);
       }
       if (x < r) {
         guard.check(r - x, r, r, i, -1);
-        add_fixed_contact<Laws>(d, spins, mat, i, {1, 0}, r - x);
+        add_fixed_contact<Laws>(d, spins, mat, i, 1.0, 0.0, r - x);
       }
       if (x > walls.width_m - r) {
         guard.check(x - (walls.width_m - r), r, r, i, -1);
-        add_fixed_contact<Laws>(d, spins, mat, i, {-1, 0}, x - (walls.width_m - r));
+        add_fixed_contact<Laws>(d, spins, mat, i, -1.0, 0.0, x - (walls.width_m - r));
       }
     });
   }
