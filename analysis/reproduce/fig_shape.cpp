@@ -6,6 +6,7 @@
 #include <numbers>
 
 #include <fmt/format.h>
+#include <gsl/gsl_cdf.h>
 
 #include "analysis/db/slope_against_shape.hpp"
 #include "analysis/reproduce/figure_sections.hpp"
@@ -98,6 +99,25 @@ Verdict fit_verdict(const analysis::db::ShapeLine& line) {
   return compare_value(line.fit->slope, sigma, analysis::db::paper_shape_slope_deg, 5.0);
 }
 
+// The paper draws one straight line through Fig. 11. Whether a line describes the points within
+// their errors: the weighted fit's χ² against its degrees of freedom. The points' errors are
+// the larger of the seed and within-run errors (none is left too small), so a line rejected
+// at p < 0.01 is not one; a line that fits is reproduced at p ≥ 0.05, and in between, or with
+// fewer than two degrees of freedom, the test cannot say.
+TableRow line_describes_points(const analysis::db::ShapeLine& line, const std::string& which) {
+  TableRow row{"Φ = a·S + b describes the points, " + which, "a line (Fig. 11)", "n/a",
+               Verdict::undetermined,
+               "χ² of the weighted fit on its degrees of freedom; reproduced for p ≥ 0.05, not "
+               "reproduced for p < 0.01"};
+  if (!line.fit || line.fit->dof < 2) return row;
+  const auto& f = *line.fit;
+  const double p = gsl_cdf_chisq_Q(f.chi2, static_cast<double>(f.dof));
+  row.ours = fmt::format("χ² = {:.1f} on {} dof (χ²/dof = {:.2f}), p = {:.2g}", f.chi2, f.dof,
+                         f.chi2 / static_cast<double>(f.dof), p);
+  row.verdict = p < 0.01 ? Verdict::disagree : p >= 0.05 ? Verdict::agree : Verdict::undetermined;
+  return row;
+}
+
 }  // namespace
 
 FigureSection reproduce_fig11(const ReproduceContext& ctx,
@@ -172,6 +192,8 @@ FigureSection reproduce_fig11(const ReproduceContext& ctx,
        "weights 1/se², scaled by χ²/dof; σ = 95 % half-width / 1.96; 130 read as ± 5"});
   section.rows.push_back({"a in Φ = a·S + b, lower branch (L/r < 9.657)", "≈ 130°",
                           fit_text(fits.lower), fit_verdict(fits.lower), ""});
+  section.rows.push_back(line_describes_points(fits.combined, "both branches"));
+  section.rows.push_back(line_describes_points(fits.lower, "lower branch"));
   double low = INFINITY, high = -INFINITY;
   for (const auto& p : points) low = std::min(low, p.slope_deg), high = std::max(high, p.slope_deg);
   const BandCount band = within_band(points, 13.0, 23.0, 0.5);  // "13°": δ = 0.5°

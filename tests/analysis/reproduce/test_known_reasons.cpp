@@ -24,9 +24,14 @@ TEST(KnownReasons, MatchTheCompositeRowsAtThePapersSizesOnly) {
             .empty());
     EXPECT_TRUE(known_reason(v, "mean slope over shapes").empty());
   }
-  // Fig. 11 of the full variant grows 500-grain piles: the 200-grain reason is the medium's.
-  EXPECT_FALSE(known_reason(Variant::medium, "mean slope over shapes").empty());
-  EXPECT_TRUE(known_reason(Variant::full, "mean slope over shapes").empty());
+  // What the medium variant's own piles and platform showed stays in its report.
+  for (const char* row :
+       {"mean slope over shapes", "a in Φ = a·S + b, both branches",
+        "Φ = a·S + b describes the points, both branches", "a power law describes the sizes",
+        "avalanche-size exponent m, h(N_A) ~ N_A^m, maximum likelihood"}) {
+    EXPECT_FALSE(known_reason(Variant::medium, row).empty()) << row;
+    EXPECT_TRUE(known_reason(Variant::full, row).empty()) << row;
+  }
 }
 
 }  // namespace
