@@ -96,16 +96,11 @@ struct GrainSprings {
                      m.centre, PairKind::Mode::normal, true});
   }
 
- private:
-  // The springs of the listed grains list[first] … list[last − 1].
-  static void add_grains(World& w, const Material& mat, const std::vector<std::int32_t>& list,
-                         std::size_t first, std::size_t last) {
-    for (std::size_t a = first; a < last; ++a)
-      add_grain(w, mat, w.grains[static_cast<std::size_t>(list[a])]);
-  }
-
   // Whether the grain's springs are the builder's (grain_builder.hpp): the edges c0–c1, c1–c2,
-  // c2–c3, c3–c0 and then the spokes c0–m … c3–m, m the fifth disk.
+  // c2–c3, c3–c0 and then the spokes c0–m … c3–m, m the fifth disk. The builder is the only
+  // maker of springs, and World::remove_grains and World::load keep them as they were, so every
+  // grain of eight springs has this layout (tests/engine/state/test_composite_grain.cpp), and
+  // the step does not check it.
   static bool builder_layout(const Springs& s, const Grain& gr) {
     if (gr.disk_count != 5 || gr.spring_count != 8) return false;
     const auto f = static_cast<std::size_t>(gr.first_spring);
@@ -118,9 +113,17 @@ struct GrainSprings {
     return true;
   }
 
+ private:
+  // The springs of the listed grains list[first] … list[last − 1].
+  static void add_grains(World& w, const Material& mat, const std::vector<std::int32_t>& list,
+                         std::size_t first, std::size_t last) {
+    for (std::size_t a = first; a < last; ++a)
+      add_grain(w, mat, w.grains[static_cast<std::size_t>(list[a])]);
+  }
+
   static void add_grain(World& w, const Material& mat, const Grain& gr) {
     const auto first = static_cast<std::size_t>(gr.first_spring);
-    if (!builder_layout(w.springs, gr)) {
+    if (gr.spring_count != 8) {  // a round grain: no springs
       add_range(w, mat, first, first + static_cast<std::size_t>(gr.spring_count));
       return;
     }

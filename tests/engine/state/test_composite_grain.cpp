@@ -4,6 +4,8 @@
 
 #include <cmath>
 
+#include "engine/effects/grain_springs.hpp"
+#include "engine/state/byte_codec.hpp"
 #include "tests/engine/scene_fixtures.hpp"
 
 namespace sandpile {
@@ -24,6 +26,41 @@ TEST(CompositeGrain, BuiltWithEightSpringsAndATouchingCentreDisk) {
   }
   // Spokes just touch: corner radius + centre radius = L/√2.
   EXPECT_NEAR((w.disks.position.col(0) - w.disks.position.col(4)).norm(), 0.75e-3 + rm, 1e-15);
+}
+
+// GrainSprings keeps a grain's five disk forces in registers for the builder's order of its
+// eight springs and does not check that order at every step: built, thinned out and reloaded
+// from a checkpoint, every grain of eight springs must still have it.
+TEST(CompositeGrain, EveryGrainKeepsTheBuildersSpringLayout) {
+  World w;
+  for (int k = 0; k < 6; ++k)
+    add_composite_grain(w, {{0.01 * k, 0.01}, 3e-3, 3e-3 / (2 + k), 0.4 * k, {0, 0}, 0}, 2.65);
+  add_round_grain(w, {0.1, 0.01}, 1e-3, 2.65);
+  const auto laid_out = [](const World& world) {
+    int grains = 0;
+    for (const auto& g : world.grains)
+      if (g.spring_count == 8) {
+        EXPECT_TRUE(GrainSprings::builder_layout(world.springs, g));
+        ++grains;
+      }
+    return grains;
+  };
+  EXPECT_EQ(laid_out(w), 6);
+  std::vector<bool> gone(w.grains.size(), false);
+  gone[0] = gone[3] = true;
+  w.remove_grains(gone);
+  EXPECT_EQ(laid_out(w), 4);
+  ByteWriter out;
+  w.save(out);
+  const auto bytes = out.take();
+  World back;
+  ByteReader in(bytes);
+  back.load(in);
+  EXPECT_EQ(laid_out(back), 4);
+  // A spring order the step would get wrong is told apart.
+  std::swap(back.springs.first[back.grains[1].first_spring + 5],
+            back.springs.second[back.grains[1].first_spring + 5]);
+  EXPECT_FALSE(GrainSprings::builder_layout(back.springs, back.grains[1]));
 }
 
 TEST(CompositeGrain, AtRestIsForceFree) {
