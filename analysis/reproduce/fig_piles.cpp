@@ -10,6 +10,7 @@
 #include "analysis/db/slope_ensemble.hpp"
 #include "analysis/reproduce/figure_sections.hpp"
 #include "analysis/reproduce/pile_size_effect.hpp"
+#include "analysis/reproduce/row_names.hpp"
 #include "engine/render/pile_picture.hpp"
 #include "sweep/store/schema.hpp"
 #include "sweep/store/snapshot_codec.hpp"
@@ -235,12 +236,11 @@ FigureSection reproduce_fig3(const ReproduceContext& ctx, const std::vector<std:
                     small, first.grains);
     if (!round) {
       section.rows.push_back(
-          {fmt::format("Φ, composite grains L/r = 4, N = {}", small), "≈ 21°",
-           value_pm(at_small.mean, small_error, 2, "°"),
+          {row_name::composite_slope(small), "≈ 21°", value_pm(at_small.mean, small_error, 2, "°"),
            compare_value(at_small.mean, small_error, paper_slope_deg, paper_slope_half_digit),
            fmt::format("mean over drops {}–{}, {} seed(s)", small / 2 + 1, small, at_small.runs)});
       section.rows.push_back(
-          {fmt::format("Φ, composite grains L/r = 4, N = {}", first.grains), "≈ 21°",
+          {row_name::composite_slope(static_cast<int>(first.grains)), "≈ 21°",
            value_pm(eq13.mean, large_error, 2, "°"),
            compare_value(eq13.mean, large_error, paper_slope_deg, paper_slope_half_digit),
            fmt::format("line fit of the flank: {}",

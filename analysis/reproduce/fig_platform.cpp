@@ -11,6 +11,7 @@
 #include "analysis/db/slope_statistics.hpp"
 #include "analysis/power_law_report.hpp"
 #include "analysis/reproduce/figure_sections.hpp"
+#include "analysis/reproduce/row_names.hpp"
 #include "analysis/waiting_times.hpp"
 
 namespace sandpile::reproduce {
@@ -227,7 +228,7 @@ FigureSection reproduce_fig7(const ReproduceContext& ctx, const std::vector<std:
   FigureSection section{FigureId::fig7, heading, "", {}};
   const double sd = std::isfinite(a->bootstrap.alpha_sd) ? a->bootstrap.alpha_sd : a->fit.sigma;
   section.rows.push_back(
-      {"avalanche-size exponent m, h(N_A) ~ N_A^m, maximum likelihood", "≈ −1.4",
+      {std::string(row_name::size_exponent), "≈ −1.4",
        fmt::format("{} (x_min = {}, {} avalanches in the tail)", value_pm(-a->fit.alpha, sd, 3),
                    a->fit.xmin, a->fit.n_tail),
        static_cast<int>(a->fit.n_tail) < min_tail
@@ -237,7 +238,7 @@ FigureSection reproduce_fig7(const ReproduceContext& ctx, const std::vector<std:
                    "al.), −2.134 (Bretz et al.)",
                    min_tail)});
   section.rows.push_back(
-      {"the same by least squares on the log-log histogram (the paper's method)", "≈ −1.4",
+      {std::string(row_name::size_exponent_log_log), "≈ −1.4",
        a->log_log.ok
            ? fmt::format("{} ({} bins)", value_pm(a->log_log.slope, a->log_log.slope_error, 3),
                          a->log_log.bins_used)
@@ -247,7 +248,7 @@ FigureSection reproduce_fig7(const ReproduceContext& ctx, const std::vector<std:
                      : Verdict::undetermined,
        "biased; shown because the paper used it"});
   section.rows.push_back(
-      {"a power law describes the sizes", "\"might follow a power law\"",
+      {std::string(row_name::sizes_power_law), "\"might follow a power law\"",
        fmt::format("goodness of fit p = {:.2f} ({} synthetic sets)", a->goodness_of_fit.p_value,
                    a->goodness_of_fit.replicates),
        power_law_not_rejected(a->goodness_of_fit.p_value, static_cast<int>(a->fit.n_tail)),
