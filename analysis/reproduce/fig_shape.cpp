@@ -10,6 +10,7 @@
 
 #include "analysis/db/slope_against_shape.hpp"
 #include "analysis/reproduce/figure_sections.hpp"
+#include "analysis/reproduce/row_names.hpp"
 #include "analysis/reproduce/shape_verdicts.hpp"
 #include "engine/state/grain_geometry.hpp"
 
@@ -100,21 +101,22 @@ Verdict fit_verdict(const analysis::db::ShapeLine& line) {
 }
 
 // The paper draws one straight line through Fig. 11. Whether a line describes the points within
-// their errors: the weighted fit's χ² against its degrees of freedom. The points' errors are
-// the larger of the seed and within-run errors (none is left too small), so a line rejected
-// at p < 0.01 is not one; a line that fits is reproduced at p ≥ 0.05, and in between, or with
-// fewer than two degrees of freedom, the test cannot say.
-TableRow line_describes_points(const analysis::db::ShapeLine& line, const std::string& which) {
-  TableRow row{"Φ = a·S + b describes the points, " + which, "a line (Fig. 11)", "n/a",
-               Verdict::undetermined,
-               "χ² of the weighted fit on its degrees of freedom; reproduced for p ≥ 0.05, not "
-               "reproduced for p < 0.01"};
+// their errors (the larger of the seed and within-run errors, so none is left too small): the
+// weighted fit's χ² on its degrees of freedom, judged by line_verdict; undetermined with fewer
+// than two degrees of freedom.
+TableRow line_describes_points(const analysis::db::ShapeLine& line, std::string_view name,
+                               double largest_error_deg) {
+  TableRow row{std::string(name), "a line (Fig. 11)", "n/a", Verdict::undetermined,
+               fmt::format("χ² of the weighted fit on its degrees of freedom; reproduced for p ≥ "
+                           "0.05 with point errors below {}° (largest here {:.2f}°), not "
+                           "reproduced for p < 0.01",
+                           slope_resolution_deg, largest_error_deg)};
   if (!line.fit || line.fit->dof < 2) return row;
   const auto& f = *line.fit;
   const double p = gsl_cdf_chisq_Q(f.chi2, static_cast<double>(f.dof));
   row.ours = fmt::format("χ² = {:.1f} on {} dof (χ²/dof = {:.2f}), p = {:.2g}", f.chi2, f.dof,
                          f.chi2 / static_cast<double>(f.dof), p);
-  row.verdict = p < 0.01 ? Verdict::disagree : p >= 0.05 ? Verdict::agree : Verdict::undetermined;
+  row.verdict = line_verdict(p, largest_error_deg);
   return row;
 }
 
@@ -176,7 +178,7 @@ FigureSection reproduce_fig11(const ReproduceContext& ctx,
          "if one is steeper by more than 2σ"});
     const BetweenCount between = between_round_and_peak(points, round_mean, round_error);
     section.rows.push_back(
-        {"composite slopes between the round-grain slope and Φ(S_m)", "yes",
+        {std::string(row_name::between_round_and_peak), "yes",
          fmt::format("round grains {}; of {} shapes {} steeper than them by more than 2σ, {} "
                      "flatter, {} steeper than Φ(S_m)",
                      value_pm(round_mean, round_error, 2, "°"), points.size(), between.above_round,
@@ -187,18 +189,22 @@ FigureSection reproduce_fig11(const ReproduceContext& ctx,
          "or steeper than Φ(S_m) by more than 2σ"});
   }
   section.rows.push_back(
-      {"a in Φ = a·S + b, both branches", "≈ 130°", fit_text(fits.combined),
+      {std::string(row_name::shape_slope_both), "≈ 130°", fit_text(fits.combined),
        fit_verdict(fits.combined),
        "weights 1/se², scaled by χ²/dof; σ = 95 % half-width / 1.96; 130 read as ± 5"});
   section.rows.push_back({"a in Φ = a·S + b, lower branch (L/r < 9.657)", "≈ 130°",
                           fit_text(fits.lower), fit_verdict(fits.lower), ""});
-  section.rows.push_back(line_describes_points(fits.combined, "both branches"));
-  section.rows.push_back(line_describes_points(fits.lower, "lower branch"));
+  double largest_error = 0;
+  for (const auto& p : points) largest_error = std::max(largest_error, p.error_deg);
+  section.rows.push_back(
+      line_describes_points(fits.combined, row_name::line_fits_both, largest_error));
+  section.rows.push_back(
+      line_describes_points(fits.lower, row_name::line_fits_lower, largest_error));
   double low = INFINITY, high = -INFINITY;
   for (const auto& p : points) low = std::min(low, p.slope_deg), high = std::max(high, p.slope_deg);
   const BandCount band = within_band(points, 13.0, 23.0, 0.5);  // "13°": δ = 0.5°
   section.rows.push_back(
-      {"mean slope over shapes", "13° … 23°",
+      {std::string(row_name::mean_over_shapes), "13° … 23°",
        points.empty()
            ? "n/a"
            : fmt::format("{:.1f}° … {:.1f}° ({} of {} shapes within 12.5–23.5° at 2σ, {} outside)",

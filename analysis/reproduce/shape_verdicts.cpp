@@ -70,4 +70,11 @@ BandCount within_band(std::span<const ShapePoint> points, double low_deg, double
   return c;
 }
 
+Verdict line_verdict(double p, double largest_error_deg) {
+  if (!std::isfinite(p)) return Verdict::undetermined;
+  if (p < 0.01) return Verdict::disagree;
+  return p >= 0.05 && largest_error_deg < slope_resolution_deg ? Verdict::agree
+                                                               : Verdict::undetermined;
+}
+
 }  // namespace sandpile::reproduce

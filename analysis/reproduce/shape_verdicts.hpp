@@ -44,4 +44,10 @@ struct BandCount {
 BandCount within_band(std::span<const analysis::db::ShapePoint> points, double low_deg,
                       double high_deg, double half_digit_deg);
 
+// "Φ = a·S + b", the paper's one line: p, the χ² probability of the weighted fit. Not
+// reproduced for p < 0.01; reproduced for p ≥ 0.05 only when every point's error is below the
+// resolution of 1°, so that a bend the paper could have seen would have shown; undetermined
+// otherwise (wide errors let any curve pass for a line).
+Verdict line_verdict(double p, double largest_error_deg);
+
 }  // namespace sandpile::reproduce

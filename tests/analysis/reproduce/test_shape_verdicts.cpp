@@ -68,5 +68,13 @@ TEST(ShapeVerdicts, BandNeedsEveryIntervalInsideOrOneWhollyOutside) {
   EXPECT_EQ(within_band({}, 13, 23, 0.5).verdict, Verdict::undetermined);
 }
 
+TEST(ShapeVerdicts, ALineFitsOnlyWhereABendOfADegreeWouldShow) {
+  EXPECT_EQ(line_verdict(4.6e-14, 1.9), Verdict::disagree);  // the medium variant's nine shapes
+  EXPECT_EQ(line_verdict(0.3, 0.6), Verdict::agree);
+  EXPECT_EQ(line_verdict(0.3, 9.1), Verdict::undetermined);  // the quick variant's wide errors
+  EXPECT_EQ(line_verdict(0.03, 0.6), Verdict::undetermined);
+  EXPECT_EQ(line_verdict(std::nan(""), 0.6), Verdict::undetermined);
+}
+
 }  // namespace
 }  // namespace sandpile::reproduce
