@@ -10,7 +10,6 @@ add_library(sandpile_engine STATIC
   neighbors/verlet_list.cpp
   parallel/worker_team.cpp
   parallel/pair_adjacency.cpp
-  parallel/slice_owners.cpp
   effects/sleep_state.cpp
   integrate/integrator.cpp
   integrate/time_step.cpp

@@ -1,10 +1,8 @@
 // The disk contacts of add_disk_contacts (engine/effects/disk_contact.hpp) on a team of
-// threads. The pairs are cut into one slice per thread, each pair read from the state only.
-// A disk whose pairs all lie in one slice (engine/parallel/slice_owners.hpp) gets its forces
-// added there, in place, in pair order; for the few others, near a cut, the slices write per-pair
-// forces that a second pass then adds disk by disk in the order of the pair list. Either way
-// every disk gets the serial loop's additions in the serial order, so the forces, torques,
-// wake requests and overlap trips are the same bits as with one thread.
+// threads, in two passes: the pairs are evaluated side by side (each pair reads the state only)
+// into per-pair forces, then every disk sums its own pairs' forces, one disk per thread, in
+// the order of the pair list. That is the serial loop's order of additions for every disk, so
+// the forces, torques, wake requests and overlap trips are the same bits as with one thread.
 #pragma once
 
 #include <cstdint>
@@ -12,7 +10,6 @@
 
 #include "engine/effects/disk_contact.hpp"
 #include "engine/parallel/pair_adjacency.hpp"
-#include "engine/parallel/slice_owners.hpp"
 #include "engine/parallel/worker_team.hpp"
 
 namespace sandpile {
@@ -20,10 +17,9 @@ namespace sandpile {
 // What the passes keep between steps: the pairs' layout by disk and per-pair results.
 struct SplitContactScratch {
   PairAdjacency by_disk;
-  SliceOwners owners;
   // Pair p's result at [stride·p, stride·(p + 1)): what the serial loop adds to its first disk's
-  // force, to its second disk's (N), and with rotation to their torques (N m); −0.0 for a pair
-  // that does not touch. Written for the deferred disks' sides only, read by the second pass.
+  // force, to its second disk's (N), and with rotation to their torques (N m); −0.0 throughout
+  // for a pair that does not touch. One record per pair, read by the second pass in one place.
   std::vector<double> results;
   std::vector<OverlapGuard> guards;  // one per slice
   struct Watched {
@@ -34,7 +30,7 @@ struct SplitContactScratch {
   std::vector<std::vector<Watched>> watched;  // per slice, the contacts for the hook
 
   std::size_t memory_bytes() const {
-    return by_disk.memory_bytes() + owners.memory_bytes() + sizeof(double) * results.capacity();
+    return by_disk.memory_bytes() + sizeof(double) * results.capacity();
   }
 };
 
@@ -49,55 +45,29 @@ void add_disk_contacts_split(Disks& d, typename Laws::SpinState& spins, const Ma
   if (s.by_disk.built_for != neighbors.pairs_version() ||
       s.by_disk.start.size() != static_cast<std::size_t>(d.size()) + 1)
     s.by_disk.build(pairs, d.size(), neighbors.pairs_version());
-  double* f = d.force.data();
-  double* torque = nullptr;
-  if constexpr (Laws::needs_rotation) torque = spins.torque.data();
-  if (!s.owners.built_for(neighbors.pairs_version(), team.size(), f, torque))
-    s.owners.build(s.by_disk, np, team.size(), f, torque, neighbors.pairs_version());
   constexpr std::size_t stride = Laws::needs_rotation ? 6 : 4;
   s.results.resize(stride * np);
   s.guards.assign(slices, guard);
   if constexpr (watching) s.watched.resize(slices);
 
   double* r = s.results.data();
-  const std::int16_t* owner = s.owners.owner.data();
   team.run(np, [&](std::size_t first, std::size_t last, int slice) {
     auto& g = s.guards[static_cast<std::size_t>(slice)];
     DiskPairContact c;
     for (std::size_t p = first; p < last; ++p) {
-      const auto i = pairs.first[p], j = pairs.second[p];
-      // A disk with pairs in this slice is owned by it or deferred.
-      const bool own_i = owner[i] != SliceOwners::deferred;
-      const bool own_j = owner[j] != SliceOwners::deferred;
       double* out = r + stride * p;
       if (!disk_pair_contact<Laws, watching>(d, spins, mat, pairs, p, g, c)) {
-        if (!own_i) out[0] = out[1] = -0.0;
-        if (!own_j) out[2] = out[3] = -0.0;
-        if constexpr (Laws::needs_rotation) {
-          if (!own_i) out[4] = -0.0;
-          if (!own_j) out[5] = -0.0;
-        }
+        for (std::size_t q = 0; q < stride; ++q) out[q] = -0.0;
         continue;
       }
-      // The serial loop's operations where the disk is owned. Deferred: f_j −= fx is
-      // f_j + (−fx), bit for bit (IEEE 754 defines it so), and so for the torques.
-      if (own_i) {
-        if constexpr (Laws::needs_rotation) torque[i] -= d.radius[i] * c.force.tangential;
-        f[2 * i] += c.fx;
-        f[2 * i + 1] += c.fy;
-      } else {
-        out[0] = c.fx;
-        out[1] = c.fy;
-        if constexpr (Laws::needs_rotation) out[4] = -(d.radius[i] * c.force.tangential);
-      }
-      if (own_j) {
-        if constexpr (Laws::needs_rotation) torque[j] -= d.radius[j] * c.force.tangential;
-        f[2 * j] -= c.fx;
-        f[2 * j + 1] -= c.fy;
-      } else {
-        out[2] = -c.fx;
-        out[3] = -c.fy;
-        if constexpr (Laws::needs_rotation) out[5] = -(d.radius[j] * c.force.tangential);
+      // The serial loop's f_j −= fx is f_j + (−fx), bit for bit (IEEE 754 defines it so).
+      out[0] = c.fx;
+      out[1] = c.fy;
+      out[2] = -c.fx;
+      out[3] = -c.fy;
+      if constexpr (Laws::needs_rotation) {
+        out[4] = -(d.radius[pairs.first[p]] * c.force.tangential);
+        out[5] = -(d.radius[pairs.second[p]] * c.force.tangential);
       }
       if constexpr (watching)
         s.watched[static_cast<std::size_t>(slice)].push_back({p, c.geometry, c.force});
@@ -116,10 +86,9 @@ void add_disk_contacts_split(Disks& d, typename Laws::SpinState& spins, const Ma
   // A pair that does not touch adds −0.0 where the serial loop adds nothing: the same bits,
   // since x + (−0.0) is x for every x, ±0.0 included. Adding without a test spares the second
   // pass a branch that mispredicted on half the pairs of a bed.
-  const auto& later = s.owners.deferred_disks;
-  team.run(later.size(), [&](std::size_t first, std::size_t last, int) {
-    for (std::size_t n = first; n < last; ++n) {
-      const auto k = static_cast<std::size_t>(later[n]);
+  double* f = d.force.data();
+  team.run(static_cast<std::size_t>(d.size()), [&](std::size_t first, std::size_t last, int) {
+    for (std::size_t k = first; k < last; ++k) {
       const auto b = static_cast<std::size_t>(s.by_disk.start[k]);
       const auto e = static_cast<std::size_t>(s.by_disk.start[k + 1]);
       for (std::size_t a = b; a < e; ++a) {
@@ -128,7 +97,8 @@ void add_disk_contacts_split(Disks& d, typename Laws::SpinState& spins, const Ma
         const double* in = r + stride * (code >> 1);
         f[2 * k] += in[2 * side];
         f[2 * k + 1] += in[2 * side + 1];
-        if constexpr (Laws::needs_rotation) torque[k] += in[4 + side];
+        if constexpr (Laws::needs_rotation)
+          spins.torque[static_cast<std::int64_t>(k)] += in[4 + side];
       }
     }
   });

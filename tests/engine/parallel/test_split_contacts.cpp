@@ -4,8 +4,6 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Core>
-#include <algorithm>
-#include <cstdint>
 #include <cstring>
 #include <tuple>
 #include <vector>
@@ -25,43 +23,24 @@ struct Recorder {
   }
 };
 
-// 700 disks shaken into a 5 cm × 3 cm box, so that most of them touch two or more others,
-// numbered at random or (in_rows) from the bottom up, as the pair list runs: then most disks
-// have all their pairs in one slice and are summed in place, the others afterwards.
+// 700 disks shaken into a 5 cm × 3 cm box, so that most of them touch two or more others.
 // With signed_zeros, the force and torque sums of two disks in three start at −0.0 or +0.0
 // (gravity of 0 starts a sum at −0.0), where adding a zero for a pair that does not touch
 // must leave the serial loop's sign.
 struct Packing {
   World world;
   Spins spins;
-  explicit Packing(std::uint64_t seed, bool signed_zeros = false, bool in_rows = false) {
+  explicit Packing(std::uint64_t seed, bool signed_zeros = false) {
     Rng rng(seed, RngStream::platform);
-    struct Drawn {
-      Eigen::Vector2d x, v, f;
-      double r, omega, torque;
-    };
-    std::vector<Drawn> drawn;
-    for (int k = 0; k < 700; ++k) {
-      Drawn a;
-      a.r = 1.3e-3 + 0.4e-3 * rng.uniform();
-      a.x = {0.05 * rng.uniform(), 0.03 * rng.uniform()};
-      a.v = {rng.uniform() - 0.5, rng.uniform() - 0.5};
-      a.f = {1e-4 * rng.uniform(), -1e-3 * rng.uniform()};
-      a.omega = 50 * (rng.uniform() - 0.5);
-      a.torque = 1e-9 * rng.uniform();
-      drawn.push_back(a);
-    }
-    if (in_rows)
-      std::sort(drawn.begin(), drawn.end(),
-                [](const Drawn& a, const Drawn& b) { return a.x.y() < b.x.y(); });
     auto& d = world.disks;
     for (int k = 0; k < 700; ++k) {
-      const Drawn& a = drawn[static_cast<std::size_t>(k)];
-      const std::int32_t i = d.append(a.x, a.r, 2650 * 3.14159 * a.r * a.r, k / 5);
-      d.velocity.col(i) = a.v;
-      d.force.col(i) = a.f;
-      spins.append(0.5 * d.mass[i] * a.r * a.r, 0, a.omega);
-      spins.torque[i] = a.torque;
+      const double r = 1.3e-3 + 0.4e-3 * rng.uniform();
+      const std::int32_t i =
+          d.append({0.05 * rng.uniform(), 0.03 * rng.uniform()}, r, 2650 * 3.14159 * r * r, k / 5);
+      d.velocity.col(i) = Eigen::Vector2d{rng.uniform() - 0.5, rng.uniform() - 0.5};
+      d.force.col(i) = Eigen::Vector2d{1e-4 * rng.uniform(), -1e-3 * rng.uniform()};
+      spins.append(0.5 * d.mass[i] * r * r, 0, 50 * (rng.uniform() - 0.5));
+      spins.torque[i] = 1e-9 * rng.uniform();
       if (signed_zeros && k % 3 != 2) {
         const double zero = k % 3 == 0 ? -0.0 : 0.0;
         d.force.col(i).setConstant(zero);
@@ -87,8 +66,8 @@ bool equal_bits(const double* a, const double* b, Eigen::Index n) {
 }
 
 template <class Laws>
-void expect_split_equals_serial_in(bool in_rows, double guard_fraction, bool signed_zeros) {
-  Packing serial(3, signed_zeros, in_rows), split(3, signed_zeros, in_rows);
+void expect_split_equals_serial(double guard_fraction, bool signed_zeros = false) {
+  Packing serial(3, signed_zeros), split(3, signed_zeros);
   VerletList list(0.3e-3);
   list.update(serial.world, false, AllDisks{serial.world.disks.size()});
   ASSERT_GT(list.pairs().size(), 1000u);
@@ -103,21 +82,13 @@ void expect_split_equals_serial_in(bool in_rows, double guard_fraction, bool sig
   }
   add_disk_contacts<Laws>(serial.world.disks, s1, mat, list.pairs(), g1, r1);
   for (int threads : {2, 3}) {
-    Packing fresh(3, signed_zeros, in_rows);
+    Packing fresh(3, signed_zeros);
     auto s = s2;
     OverlapGuard g = g2;
     Recorder r;
     WorkerTeam team(threads, 0);
     SplitContactScratch scratch;
     add_disk_contacts_split<Laws>(fresh.world.disks, s, mat, list, g, r, team, scratch);
-    // Both ways of adding must have been taken, or the comparison tests only one.
-    const auto& owners = scratch.owners;
-    const auto owned = std::count_if(owners.owner.begin(), owners.owner.end(),
-                                     [](std::int16_t o) { return o != SliceOwners::deferred; });
-    EXPECT_GT(owners.deferred_disks.size(), 20u) << threads << " threads";
-    if (in_rows) {
-      EXPECT_GT(owned, 350) << threads << " threads";
-    }
     const auto& f1 = serial.world.disks.force;
     EXPECT_TRUE(equal_bits(f1.data(), fresh.world.disks.force.data(), f1.size()))
         << threads << " threads: forces differ";
@@ -132,14 +103,6 @@ void expect_split_equals_serial_in(bool in_rows, double guard_fraction, bool sig
     EXPECT_EQ(g.fraction, g1.fraction);
   }
   EXPECT_GT(r1.calls.size(), 300u) << "too few contacts to test anything";
-}
-
-template <class Laws>
-void expect_split_equals_serial(double guard_fraction, bool signed_zeros = false) {
-  for (bool in_rows : {false, true}) {
-    SCOPED_TRACE(in_rows ? "disks numbered in rows" : "disks numbered at random");
-    expect_split_equals_serial_in<Laws>(in_rows, guard_fraction, signed_zeros);
-  }
 }
 
 TEST(SplitContacts, GiveTheSerialForcesWithoutRotation) {
@@ -179,55 +142,6 @@ TEST(SplitContacts, FollowAChangedPairList) {
                                                      NoContactHook{}, team, scratch);
     const auto& f1 = serial.world.disks.force;
     EXPECT_TRUE(equal_bits(f1.data(), p->world.disks.force.data(), f1.size()));
-  }
-}
-
-// The owners' rule itself: every disk owned by a slice has all its pairs in that slice, and no
-// cache line of forces or torques holds disks of two owners (they would bounce it between cores).
-TEST(SplitContacts, OwnDisksWhosePairsAndCacheLinesOneSliceHolds) {
-  Packing p(7, false, true);
-  VerletList list(0.3e-3);
-  list.update(p.world, false, AllDisks{p.world.disks.size()});
-  const auto np = list.pairs().size();
-  PairAdjacency by_disk;
-  by_disk.build(list.pairs(), p.world.disks.size(), 1);
-  // Offsets of 8 bytes: arrays not aligned to 16 let a disk's force straddle two lines.
-  std::vector<double> force(2 * 700 + 1), torque(701);
-  for (const std::size_t shift : {0u, 1u}) {
-    const double* f = force.data() + shift;
-    const double* t = torque.data() + shift;
-    for (int k : {2, 3, 5}) {
-      SliceOwners o;
-      o.build(by_disk, np, k, f, t, 1);
-      ASSERT_EQ(o.owner.size(), 700u);
-      std::size_t owned = 0;
-      for (std::size_t d = 0; d < 700; ++d) {
-        const auto s = o.owner[d];
-        const auto b = static_cast<std::size_t>(by_disk.start[d]);
-        const auto e = static_cast<std::size_t>(by_disk.start[d + 1]);
-        const bool listed = std::find(o.deferred_disks.begin(), o.deferred_disks.end(), d) !=
-                            o.deferred_disks.end();
-        EXPECT_EQ(listed, s == SliceOwners::deferred && b != e) << "disk " << d;
-        if (s == SliceOwners::deferred) continue;
-        ++owned;
-        const auto lo = np * static_cast<std::size_t>(s) / static_cast<std::size_t>(k);
-        const auto hi = np * static_cast<std::size_t>(s + 1) / static_cast<std::size_t>(k);
-        for (auto a = b; a < e; ++a) {
-          const auto pair = static_cast<std::size_t>(by_disk.entry[a] >> 1);
-          EXPECT_TRUE(pair >= lo && pair < hi) << "disk " << d << " pair " << pair;
-        }
-        for (std::size_t other = 0; other < 700; ++other) {
-          const auto so = o.owner[other];
-          if (so == SliceOwners::deferred || so == s) continue;
-          auto line = [](const double* x) { return reinterpret_cast<std::uintptr_t>(x) / 64; };
-          for (int h : {0, 1})
-            for (int ho : {0, 1})
-              EXPECT_NE(line(f + 2 * d + h), line(f + 2 * other + ho)) << d << " " << other;
-          EXPECT_NE(line(t + d), line(t + other)) << d << " " << other;
-        }
-      }
-      EXPECT_GT(owned, 100u) << k << " slices";
-    }
   }
 }
 
