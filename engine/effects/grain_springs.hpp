@@ -123,7 +123,7 @@ struct GrainSprings {
 
   static void add_grain(World& w, const Material& mat, const Grain& gr) {
     const auto first = static_cast<std::size_t>(gr.first_spring);
-    if (gr.spring_count != 8) {  // a round grain: no springs
+    if (gr.spring_count != 8) {  // any other count takes the general loop (round grains: none)
       add_range(w, mat, first, first + static_cast<std::size_t>(gr.spring_count));
       return;
     }
