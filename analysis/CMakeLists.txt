@@ -6,9 +6,11 @@ add_library(sandpile_analysis STATIC
   discrete_exponential.cpp
   discrete_lognormal.cpp
   discrete_power_law.cpp
+  few_seeds.cpp
   flank_profile.cpp
   hurwitz_zeta.cpp
   integer_series_file.cpp
+  lack_of_fit.cpp
   likelihood_ratio.cpp
   linear_fit.cpp
   log_binning.cpp
@@ -17,6 +19,7 @@ add_library(sandpile_analysis STATIC
   power_law_fit.cpp
   power_law_report.cpp
   replicates.cpp
+  seeds_to_decide.cpp
   two_sample.cpp
   trajectory_error.cpp
   waiting_times.cpp
