@@ -11,10 +11,8 @@
 #include "analysis/db/slope_statistics.hpp"
 
 namespace sandpile::analysis::db {
-namespace {
-
-Result<PileSummary> summarise(ResultsReader& reader, const RunRow& row, double transient,
-                              std::int64_t tail_size) {
+Result<PileSummary> summarise_pile(ResultsReader& reader, const RunRow& row, double transient,
+                                   std::int64_t tail_size) {
   PileSummary p;
   p.run = row;
   std::vector<double> drop, phi, phi_fit, wall;
@@ -44,6 +42,8 @@ Result<PileSummary> summarise(ResultsReader& reader, const RunRow& row, double t
   p.wall_s = std::accumulate(wall.begin(), wall.end(), 0.0);
   return p;
 }
+
+namespace {
 
 std::vector<double> values(const PileSet& set, double PileSummary::*field) {
   std::vector<double> v;
@@ -127,7 +127,7 @@ Result<SleepingComparison> compare_sleeping(const std::vector<SourceRuns>& sourc
     set.tail_size =
         tail_size > 0 ? tail_size : std::max<std::int64_t>(1, group.front().grains / 10);
     for (const auto& row : group) {
-      auto pile = summarise(*reader_of.at(row.id), row, transient_fraction, set.tail_size);
+      auto pile = summarise_pile(*reader_of.at(row.id), row, transient_fraction, set.tail_size);
       if (!pile) return pile.error();
       set.piles.push_back(std::move(*pile));
     }

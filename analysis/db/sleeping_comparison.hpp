@@ -30,6 +30,12 @@ struct PileSummary {
   double wall_s = 0;          // Σ of the drops' wall times
 };
 
+// One pile of the store: Φ and the flank fit after the first transient share of its drops, its
+// avalanche sizes and their tail of N_A >= tail_size, its unsettled drops and cost. Also what
+// other pile-by-pile comparisons (the integrator follow-up) start from.
+Result<PileSummary> summarise_pile(ResultsReader& reader, const RunRow& row, double transient,
+                                   std::int64_t tail_size);
+
 // The piles of one parameter set (group_by_parameters), in order of appearance.
 struct PileSet {
   std::vector<PileSummary> piles;

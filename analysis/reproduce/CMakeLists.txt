@@ -7,13 +7,14 @@ add_library(sandpile_reproduce STATIC
   fig_platform.cpp
   fig_shape.cpp
   figure_registry.cpp
-  known_reasons.cpp
+  follow_up_registry.cpp
   pile_size_effect.cpp
   report_parts.cpp
   report_writer.cpp
   reproduce_command.cpp
   shape_verdicts.cpp
   study_runner.cpp
+  why_integrator.cpp
 )
 target_link_libraries(sandpile_reproduce
   PUBLIC sandpile_analysis_db sandpile_study sandpile_scheduler sandpile_store sandpile_render

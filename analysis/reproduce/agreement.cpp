@@ -20,6 +20,10 @@ std::string_view verdict_text(Verdict verdict) {
       return "**not reproduced**";
     case Verdict::undetermined:
       return "undetermined";
+    case Verdict::erratum:
+      return "erratum";
+    case Verdict::not_meaningful:
+      return "not meaningful";
   }
   return "undetermined";
 }
@@ -64,8 +68,25 @@ Verdict exceeds(double larger, double smaller, double sigma, double margin) {
   return Verdict::undetermined;
 }
 
+Verdict exceeds_interval(analysis::Interval ci95, double margin) {
+  if (!finite(ci95) || !std::isfinite(margin)) return Verdict::undetermined;
+  if (ci95.low > 0) return Verdict::agree;
+  if (ci95.high < margin) return Verdict::disagree;
+  return Verdict::undetermined;
+}
+
 analysis::Interval interval95(double value, double sigma) {
   return {value - 1.96 * sigma, value + 1.96 * sigma};
+}
+
+double distance_to_decide_negligible(double value, double margin) {
+  if (!std::isfinite(value) || !(margin >= 0)) return std::nan("");
+  return std::fabs(std::fabs(value) - margin);
+}
+
+double distance_to_decide_exceeds(double d, double margin) {
+  if (!std::isfinite(d) || !std::isfinite(margin)) return std::nan("");
+  return d > margin / 2 ? d : margin - d;
 }
 
 Verdict majority(int hits, int total) {

@@ -13,8 +13,13 @@
 
 namespace sandpile::reproduce {
 
-enum class Verdict { agree, disagree, undetermined };
-// The table cells: "reproduced", "**not reproduced**", "undetermined".
+// Besides the three answers of a test, two rows that are no test of the paper's physics: an
+// erratum (a printed formula that contradicts the paper's own text, SPEC 8, listed apart and not
+// counted as not reproduced) and a number that is not meaningful (the slope of a line the same
+// data reject: it changes with the points fitted, and no number of seeds makes it a measurement).
+enum class Verdict { agree, disagree, undetermined, erratum, not_meaningful };
+// The table cells: "reproduced", "**not reproduced**", "undetermined", "erratum",
+// "not meaningful".
 std::string_view verdict_text(Verdict verdict);
 
 inline constexpr double agreement_sigmas = 2.0;
@@ -50,8 +55,22 @@ Verdict decreases(analysis::Interval ci95, double margin);
 // otherwise. With margin 0, not reproduced means significantly smaller.
 Verdict exceeds(double larger, double smaller, double sigma, double margin = 0.0);
 
+// "Larger than" on a Student-t interval of the difference (paired, or from few seeds):
+// reproduced when the whole 95 % interval lies above 0, not reproduced when it lies below
+// margin, undetermined otherwise. The t-interval form of `exceeds`.
+Verdict exceeds_interval(analysis::Interval ci95, double margin);
+
 // The interval value ± 1.96·σ (NaN bounds for a NaN input).
 analysis::Interval interval95(double value, double sigma);
+
+// The distance a 95 % interval centred on `value` must still travel before `negligible` decides:
+// to lie within ±margin (margin − |value|) or wholly outside it (|value| − margin), whichever
+// side value is on. What the seeds-to-decide estimate of an undetermined row starts from.
+double distance_to_decide_negligible(double value, double margin);
+// The same for `exceeds`-like rows decided against 0 on one side and margin on the other: the
+// distance from d to the nearer of the two boundaries it is heading for (d > margin/2: 0 to clear
+// upwards; else margin to clear downwards).
+double distance_to_decide_exceeds(double d, double margin);
 
 // "Most of them": reproduced when the 95 % Wilson interval of hits/total lies above 1/2, not
 // reproduced when below, undetermined otherwise and for fewer than min_majority_total.

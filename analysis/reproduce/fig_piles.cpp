@@ -3,14 +3,18 @@
 // independent of N, and whether the slope of round grains falls as the pile grows.
 #include <algorithm>
 #include <cmath>
+#include <map>
+#include <optional>
 #include <span>
 
 #include <fmt/format.h>
 
 #include "analysis/db/slope_ensemble.hpp"
+#include "analysis/few_seeds.hpp"
 #include "analysis/reproduce/figure_sections.hpp"
 #include "analysis/reproduce/pile_size_effect.hpp"
 #include "analysis/reproduce/row_names.hpp"
+#include "analysis/seeds_to_decide.hpp"
 #include "engine/render/pile_picture.hpp"
 #include "sweep/store/schema.hpp"
 #include "sweep/store/snapshot_codec.hpp"
@@ -101,6 +105,72 @@ EnsembleSlope slope_at(const analysis::db::SlopeEnsembles& e, const analysis::db
                                                       transient_fraction));
   }
   return analysis::db::combine_seeds(runs);
+}
+
+// Each run's Φ up to drop n by seed, for the paired differences: the piles of one seed at two
+// sizes are one pile at two moments of its growth, so their pile-to-pile spread cancels.
+std::map<std::int64_t, double> run_means_at(const analysis::db::SlopeEnsembles& e,
+                                            const analysis::db::ParameterSet& set, int n) {
+  std::map<std::int64_t, double> by_seed;
+  for (std::size_t m : set.members) {
+    const auto& r = e.runs[m];
+    if (r.drop.size() < static_cast<std::size_t>(n)) continue;
+    const auto count = static_cast<std::size_t>(n);
+    const double mean =
+        analysis::db::analyse_slope_series(std::span(r.drop).first(count),
+                                           std::span(r.phi_deg[0]).first(count), transient_fraction)
+            .mean;
+    if (std::isfinite(mean)) by_seed[r.run.seed] = mean;
+  }
+  return by_seed;
+}
+
+// Φ(small) − Φ(large) over the seeds that reached both sizes; none with fewer than two.
+std::optional<analysis::PairedDifference> paired_sizes(
+    const std::map<std::int64_t, double>& small, const std::map<std::int64_t, double>& large) {
+  std::vector<double> a, b;
+  for (const auto& [seed, phi] : small)
+    if (const auto it = large.find(seed); it != large.end())
+      a.push_back(phi), b.push_back(it->second);
+  if (a.size() < 2) return std::nullopt;
+  return analysis::paired_difference(a, b);
+}
+
+std::vector<double> values_of(const std::map<std::int64_t, double>& by_seed) {
+  std::vector<double> v;
+  for (const auto& [seed, phi] : by_seed) v.push_back(phi);
+  return v;
+}
+
+// The paper's Φ is one run: beside our mean, the interval one pile of ours falls in.
+std::string single_pile_text(const std::map<std::int64_t, double>& by_seed) {
+  if (by_seed.size() < 2) return "";
+  const auto s = analysis::sample_of(values_of(by_seed));
+  const bool inside =
+      s.prediction95.low <= paper_slope_deg && paper_slope_deg <= s.prediction95.high;
+  return fmt::format(
+      "; one pile: 95 % prediction {} (sd {:.2f}° over {} piles), the paper's one "
+      "run {} it",
+      interval_text(s.prediction95, 1), s.sd, s.n, inside ? "inside" : "outside");
+}
+
+// A mean of k seeds enters the 2σ rule with its Student-t width.
+double seeds_sigma(double error, std::size_t runs) {
+  return runs >= 2 ? analysis::t_scaled_sigma(error, static_cast<double>(runs - 1)) : error;
+}
+
+std::vector<analysis::db::RunRow> runs_of(const analysis::db::SlopeEnsembles& e,
+                                          const analysis::db::ParameterSet& set) {
+  std::vector<analysis::db::RunRow> runs;
+  for (std::size_t m : set.members) runs.push_back(e.runs[m].run);
+  return runs;
+}
+
+std::string paired_text(const std::optional<analysis::PairedDifference>& d) {
+  if (!d) return "n/a (fewer than two piles at both sizes)";
+  return fmt::format("{}, 95 % {} (paired over {} piles, t on {:.0f} dof)",
+                     value_pm(d->mean, d->error, 2, "°"), interval_text(d->ci95, 2), d->pairs,
+                     d->dof);
 }
 
 // Φ against N averaged over the seeds of a set, drop by drop, with a band of ± the standard
@@ -225,8 +295,10 @@ FigureSection reproduce_fig3(const ReproduceContext& ctx, const std::vector<std:
     const EnsembleSlope at_small = slope_at(*e, set, small, 0);
     const EnsembleSlope fit_small = slope_at(*e, set, small, 1);
     const double small_error = ensemble_error(at_small), large_error = ensemble_error(eq13);
-    const double difference = at_small.mean - eq13.mean;
-    const double difference_error = std::hypot(small_error, large_error);
+    const auto small_by_seed = run_means_at(*e, set, small);
+    const auto large_by_seed = run_means_at(*e, set, static_cast<int>(first.grains));
+    const auto difference = paired_sizes(small_by_seed, large_by_seed);
+    const std::string integrator = integrator_of(ctx.database, runs_of(*e, set));
     // A trend that changes Φ by less than the paper's resolution over the sizes it compared is
     // no trend it could have seen: the margin of the trend tests, per grain.
     const double span = static_cast<double>(first.grains - small);
@@ -234,48 +306,87 @@ FigureSection reproduce_fig3(const ReproduceContext& ctx, const std::vector<std:
     const std::string margin_text =
         fmt::format("{:.2g}°/grain: {}° over N = {} … {}", per_grain_margin, slope_resolution_deg,
                     small, first.grains);
+    // The trend over seeds is a one-sample t on the runs' trends.
+    const double trend_sd = eq13.trend.error * std::sqrt(static_cast<double>(eq13.runs));
     if (!round) {
-      section.rows.push_back(
-          {row_name::composite_slope(small), "≈ 21°", value_pm(at_small.mean, small_error, 2, "°"),
-           compare_value(at_small.mean, small_error, paper_slope_deg, paper_slope_half_digit),
-           fmt::format("mean over drops {}–{}, {} seed(s)", small / 2 + 1, small, at_small.runs)});
-      section.rows.push_back(
-          {row_name::composite_slope(static_cast<int>(first.grains)), "≈ 21°",
-           value_pm(eq13.mean, large_error, 2, "°"),
-           compare_value(eq13.mean, large_error, paper_slope_deg, paper_slope_half_digit),
-           fmt::format("line fit of the flank: {}",
-                       value_pm(fit.mean, ensemble_error(fit), 2, "°"))});
+      TableRow small_row{
+          row_name::composite_slope(small), "≈ 21°",
+          value_pm(at_small.mean, small_error, 2, "°") + single_pile_text(small_by_seed),
+          compare_value(at_small.mean, seeds_sigma(small_error, at_small.runs), paper_slope_deg,
+                        paper_slope_half_digit),
+          fmt::format("mean over drops {}–{}, {} seed(s); σ with t({}) for the 2σ rule",
+                      small / 2 + 1, small, at_small.runs, at_small.runs - 1)};
+      small_row.integrator = integrator;
+      section.rows.push_back(small_row);
+      TableRow large_row{
+          row_name::composite_slope(static_cast<int>(first.grains)), "≈ 21°",
+          value_pm(eq13.mean, large_error, 2, "°") + single_pile_text(large_by_seed),
+          compare_value(eq13.mean, seeds_sigma(large_error, eq13.runs), paper_slope_deg,
+                        paper_slope_half_digit),
+          fmt::format("line fit of the flank: {}; σ with t({}) for the 2σ rule",
+                      value_pm(fit.mean, ensemble_error(fit), 2, "°"), eq13.runs - 1)};
+      large_row.integrator = integrator;
+      section.rows.push_back(large_row);
       // What the stored piles say about why goes with a difference that is there.
       const Verdict same =
-          negligible(interval95(difference, difference_error), slope_resolution_deg);
+          difference ? negligible(difference->ci95, slope_resolution_deg) : Verdict::undetermined;
       const bool explain = same == Verdict::disagree && !size_effect.why.empty();
-      section.rows.push_back(
-          {fmt::format("Φ(N = {}) − Φ(N = {}), composite grains", small, first.grains),
-           "0 (≈ 21° at both)",
-           fmt::format("{}, 95 % {}", value_pm(difference, difference_error, 2, "°"),
-                       interval_text(interval95(difference, difference_error), 2)),
-           same,
-           fmt::format("criterion: the 95 % interval within ±{}° reproduces, wholly outside it "
-                       "does not{}",
-                       slope_resolution_deg, explain ? "; " + size_effect.why : "")});
-      section.rows.push_back({"dΦ/dN, composite grains", "0 (Φ independent of N)",
-                              trend_text(eq13.trend), negligible(eq13.trend.ci95, per_grain_margin),
-                              "criterion: the 95 % interval within ±" + margin_text +
-                                  " reproduces, wholly outside it does not"});
+      TableRow diff_row{
+          fmt::format("Φ(N = {}) − Φ(N = {}), composite grains", small, first.grains),
+          "0 (≈ 21° at both)", paired_text(difference), same,
+          fmt::format("criterion: the 95 % interval within ±{}° reproduces, wholly outside it "
+                      "does not; the same piles at two sizes, so paired{}",
+                      slope_resolution_deg, explain ? "; " + size_effect.why : "")};
+      diff_row.integrator = integrator;
+      if (same == Verdict::undetermined && difference)
+        diff_row.to_decide = to_decide_text(
+            analysis::pairs_to_decide(
+                distance_to_decide_negligible(difference->mean, slope_resolution_deg),
+                difference->sd),
+            difference->pairs, "piles");
+      section.rows.push_back(diff_row);
+      TableRow trend_row{"dΦ/dN, composite grains", "0 (Φ independent of N)",
+                         trend_text(eq13.trend), negligible(eq13.trend.ci95, per_grain_margin),
+                         "criterion: the 95 % interval within ±" + margin_text +
+                             " reproduces, wholly outside it does not"};
+      trend_row.integrator = integrator;
+      if (trend_row.verdict == Verdict::undetermined)
+        trend_row.to_decide =
+            to_decide_text(
+                analysis::pairs_to_decide(
+                    distance_to_decide_negligible(eq13.trend.slope, per_grain_margin), trend_sd),
+                eq13.runs, "seeds") +
+            "; the Φ(N) difference above decides the same claim with fewer";
+      section.rows.push_back(trend_row);
     } else {
-      section.rows.push_back(
-          {fmt::format("Φ, round grains with friction, N = {} and {}", small, first.grains),
-           "decreases as N grows",
-           fmt::format("{} → {}", value_pm(at_small.mean, small_error, 2, "°"),
-                       value_pm(eq13.mean, large_error, 2, "°")),
-           exceeds(at_small.mean, eq13.mean, difference_error, slope_resolution_deg),
-           fmt::format("criterion: the smaller pile steeper by more than 2σ reproduces; less "
-                       "than {}° steeper at 2σ does not",
-                       slope_resolution_deg)});
-      section.rows.push_back(
-          {"dΦ/dN, round grains", "< 0", trend_text(eq13.trend),
-           decreases(eq13.trend.ci95, per_grain_margin),
-           "criterion: the 95 % interval below 0 reproduces; above −" + margin_text + " does not"});
+      const Verdict flattens = difference ? exceeds_interval(difference->ci95, slope_resolution_deg)
+                                          : Verdict::undetermined;
+      TableRow flatten_row{
+          fmt::format("Φ, round grains with friction, N = {} and {}", small, first.grains),
+          "decreases as N grows",
+          fmt::format("{} → {}; Φ({}) − Φ({}) = {}", value_pm(at_small.mean, small_error, 2, "°"),
+                      value_pm(eq13.mean, large_error, 2, "°"), small, first.grains,
+                      paired_text(difference)),
+          flattens,
+          fmt::format("criterion: the 95 % interval of the paired difference above 0 reproduces; "
+                      "wholly below {}° does not",
+                      slope_resolution_deg)};
+      flatten_row.integrator = integrator;
+      if (flattens == Verdict::undetermined && difference)
+        flatten_row.to_decide = to_decide_text(
+            analysis::pairs_to_decide(
+                distance_to_decide_exceeds(difference->mean, slope_resolution_deg), difference->sd),
+            difference->pairs, "piles");
+      section.rows.push_back(flatten_row);
+      TableRow trend_row{
+          "dΦ/dN, round grains", "< 0", trend_text(eq13.trend),
+          decreases(eq13.trend.ci95, per_grain_margin),
+          "criterion: the 95 % interval below 0 reproduces; above −" + margin_text + " does not"};
+      trend_row.integrator = integrator;
+      if (trend_row.verdict == Verdict::undetermined)
+        trend_row.to_decide = to_decide_text(
+            analysis::pairs_to_decide(std::fabs(eq13.trend.slope), trend_sd), eq13.runs, "seeds");
+      section.rows.push_back(trend_row);
     }
     body += fmt::format("| {} | {} | {} | {} | {} | {} |\n", model, small, at_small.runs,
                         value_pm(at_small.mean, ensemble_error(at_small), 2),

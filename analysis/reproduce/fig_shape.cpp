@@ -9,9 +9,12 @@
 #include <gsl/gsl_cdf.h>
 
 #include "analysis/db/slope_against_shape.hpp"
+#include "analysis/few_seeds.hpp"
+#include "analysis/lack_of_fit.hpp"
 #include "analysis/reproduce/figure_sections.hpp"
 #include "analysis/reproduce/row_names.hpp"
 #include "analysis/reproduce/shape_verdicts.hpp"
+#include "analysis/seeds_to_decide.hpp"
 #include "engine/state/grain_geometry.hpp"
 
 namespace sandpile::reproduce {
@@ -28,6 +31,13 @@ double printed_eq17_lower(double s, double s0) {
 }
 
 }  // namespace
+
+// A printed formula that disagrees with the rule the paper states for it is a misprint, not a
+// result: an erratum.
+Verdict erratum_unless_equal(double computed, double printed) {
+  const Verdict v = compare_value(computed, 0.0, printed, 5e-5);
+  return v == Verdict::disagree ? Verdict::erratum : v;
+}
 
 FigureSection reproduce_fig10(const ReproduceContext& ctx) {
   using namespace analysis;
@@ -75,7 +85,7 @@ FigureSection reproduce_fig10(const ReproduceContext& ctx) {
   section.rows.push_back({"ρ/ρ0 for L/r = 2.5 keeping the mass of L/r = 4, Eq. 17 second branch",
                           fmt::format("{:.4f} (printed formula)", printed_eq17_lower(s25, s4)),
                           fmt::format("{:.4f} (disk areas)", area_lower),
-                          compare_value(area_lower, 0.0, printed_eq17_lower(s25, s4), 5e-5),
+                          erratum_unless_equal(area_lower, printed_eq17_lower(s25, s4)),
                           "the printed second branch is garbled (SPEC 8.4); we use the areas"});
   return section;
 }
@@ -100,24 +110,97 @@ Verdict fit_verdict(const analysis::db::ShapeLine& line) {
   return compare_value(line.fit->slope, sigma, analysis::db::paper_shape_slope_deg, 5.0);
 }
 
-// The paper draws one straight line through Fig. 11. Whether a line describes the points within
-// their errors (the larger of the seed and within-run errors, so none is left too small): the
-// weighted fit's χ² on its degrees of freedom, judged by line_verdict; undetermined with fewer
-// than two degrees of freedom.
-TableRow line_describes_points(const analysis::db::ShapeLine& line, std::string_view name,
-                               double largest_error_deg) {
-  TableRow row{std::string(name), "a line (Fig. 11)", "n/a", Verdict::undetermined,
-               fmt::format("χ² of the weighted fit on its degrees of freedom; reproduced for p ≥ "
-                           "0.05 with point errors below {}° (largest here {:.2f}°), not "
-                           "reproduced for p < 0.01",
-                           slope_resolution_deg, largest_error_deg)};
-  if (!line.fit || line.fit->dof < 2) return row;
-  const auto& f = *line.fit;
-  const double p = gsl_cdf_chisq_Q(f.chi2, static_cast<double>(f.dof));
-  row.ours = fmt::format("χ² = {:.1f} on {} dof (χ²/dof = {:.2f}), p = {:.2g}", f.chi2, f.dof,
-                         f.chi2 / static_cast<double>(f.dof), p);
-  row.verdict = line_verdict(p, largest_error_deg);
-  return row;
+// The paper draws one straight line through Fig. 11. Whether a line describes the points: the
+// lack-of-fit F test (lack_of_fit.hpp), the scatter of the shapes' means about the line against
+// the seed spread pooled over the shapes, judged by line_verdict; undetermined with fewer than
+// three shapes.
+struct LineTest {
+  TableRow row;
+  std::optional<analysis::LackOfFit> f;
+};
+
+LineTest line_describes_points(const std::vector<analysis::Group>& groups, std::string_view name,
+                               double largest_error_deg, std::size_t seeds) {
+  LineTest out{{std::string(name), "a line (Fig. 11)", "n/a", Verdict::undetermined,
+                fmt::format("lack-of-fit F test against the seed spread pooled over the shapes; "
+                            "reproduced for p ≥ 0.05 with point errors below {}° (largest here "
+                            "{:.2f}°), not reproduced for p < 0.01",
+                            slope_resolution_deg, largest_error_deg)},
+               std::nullopt};
+  if (groups.size() < 3) return out;
+  try {
+    out.f = analysis::lack_of_fit(groups);
+  } catch (const std::invalid_argument&) {
+    return out;
+  }
+  const auto& f = *out.f;
+  out.row.ours = fmt::format("F({:.0f}, {:.0f}) = {:.2f}, p = {:.2g} (pooled seed sd {:.2f}°)",
+                             f.df_lack, f.df_pure, f.f_statistic, f.p_value, f.pooled_sd);
+  out.row.verdict = line_verdict(f.p_value, largest_error_deg);
+  if (out.row.verdict == Verdict::undetermined) {
+    if (f.f_statistic > 1) {
+      // Rejecting the line is the decision the measured F points to.
+      const auto k = analysis::seeds_to_reject_line(f.f_statistic, f.groups, seeds, 0.01);
+      out.row.to_decide =
+          k ? fmt::format(
+                  "{} seeds per shape ({} more) would reject the line at p < 0.01 with "
+                  "80 % power, if the shapes' means lie off it as measured",
+                  *k, *k > seeds ? *k - seeds : 0)
+            : fmt::format("more than {} seeds per shape would be needed to reject the line",
+                          analysis::max_seeds);
+    } else {
+      // No lack of fit seen: the line passes when the errors are below the resolution.
+      const double factor = largest_error_deg / slope_resolution_deg;
+      out.row.to_decide = fmt::format(
+          "about {:.0f} seeds per shape to bring the largest point error below {}°",
+          std::ceil(static_cast<double>(seeds) * factor * factor), slope_resolution_deg);
+    }
+  }
+  return out;
+}
+
+// A weighted line (relative weights, t intervals) through the points with lo ≤ L/r ≤ hi on the
+// branch(es) given: the slope of Φ against S over part of the range.
+std::string sub_range_slope(const std::vector<analysis::db::ShapePoint>& points, double lo,
+                            double hi, std::optional<ShapeBranch> branch, std::string_view label) {
+  std::vector<double> x, y, w;
+  for (const auto& p : points)
+    if (p.l_over_r >= lo - 1e-9 && p.l_over_r <= hi + 1e-9 && (!branch || p.branch == *branch))
+      x.push_back(p.shape), y.push_back(p.slope_deg), w.push_back(1 / (p.error_deg * p.error_deg));
+  if (x.size() < 3) return "";
+  const auto fit = analysis::fit_line_weighted(x, y, w, analysis::WeightScale::relative);
+  return fmt::format("{} ({} shapes): a = {:.0f}, 95 % [{:.0f}, {:.0f}]", label, x.size(),
+                     fit.slope, fit.slope_ci95.low, fit.slope_ci95.high);
+}
+
+// The shapes' slopes with their errors widened to Student t on their seeds: what the 2σ tests
+// of the qualitative rows compare, since each error rests on a handful of seeds.
+std::vector<analysis::db::ShapePoint> t_scaled(const analysis::db::SlopeAgainstShape& figure) {
+  std::vector<analysis::db::ShapePoint> points;
+  for (const auto& set : figure.composite) {
+    auto p = set.point;
+    if (set.runs >= 2)
+      p.error_deg = analysis::t_scaled_sigma(p.error_deg, static_cast<double>(set.runs - 1));
+    points.push_back(p);
+  }
+  return points;
+}
+
+// Each shape's seeds: one group of the lack-of-fit test, at its S.
+std::vector<analysis::Group> groups_of(const analysis::db::SlopeEnsembles& e,
+                                       const analysis::db::SlopeAgainstShape& figure,
+                                       bool lower_only) {
+  std::vector<analysis::Group> groups;
+  for (const auto& set : figure.composite) {
+    if (lower_only && set.point.branch != ShapeBranch::lower) continue;
+    analysis::Group g{set.point.shape, {}};
+    for (std::size_t m : e.sets[set.set].members) {
+      const double phi = e.runs[m].stats[0].mean;
+      if (std::isfinite(phi)) g.values.push_back(phi);
+    }
+    if (!g.values.empty()) groups.push_back(std::move(g));
+  }
+  return groups;
 }
 
 }  // namespace
@@ -141,7 +224,20 @@ FigureSection reproduce_fig11(const ReproduceContext& ctx,
 
   FigureSection section{FigureId::fig11, heading, "", {}};
   const std::vector<db::ShapePoint> points = figure->points();
-  const double round_mean = figure->round_mean_deg, round_error = figure->round_error_deg;
+  const std::vector<db::ShapePoint> tested = t_scaled(*figure);
+  const double round_mean = figure->round_mean_deg;
+  std::size_t round_seeds = 0;
+  for (const auto& set : figure->round) round_seeds += set.runs;
+  const double round_error =
+      figure->round.size() == 1 && round_seeds >= 2
+          ? analysis::t_scaled_sigma(figure->round_error_deg, static_cast<double>(round_seeds - 1))
+          : figure->round_error_deg;
+  std::size_t seeds = 0;
+  for (const auto& set : figure->composite) seeds = std::max(seeds, set.runs);
+  std::vector<db::RunRow> composite_runs;
+  for (const auto& r : selected.runs)
+    if (r.model != "disk") composite_runs.push_back(r);
+  const std::string integrator = integrator_of(ctx.database, composite_runs);
   const db::ShapeFits& fits = figure->fits;
   std::string table = "| L/r | S | branch | seeds | Φ [deg] |\n|---|---|---|---|---|\n";
   for (const auto& set : figure->composite) {
@@ -168,48 +264,105 @@ FigureSection reproduce_fig11(const ReproduceContext& ctx,
                             Verdict::undetermined, ""});
   } else {
     const db::ShapePoint& p = points[*peak];
-    section.rows.push_back(
-        {"Φ largest at S_m (L/r = 9.657)", "yes",
-         fmt::format("Φ(S_m) = {}; largest: L/r = {:g}, {}",
-                     value_pm(p.slope_deg, p.error_deg, 2, "°"), top->l_over_r,
-                     value_pm(top->slope_deg, top->error_deg, 2, "°")),
-         largest_at_peak(points),
-         "criterion: reproduced if every other shape is flatter by more than 2σ, not reproduced "
-         "if one is steeper by more than 2σ"});
-    const BetweenCount between = between_round_and_peak(points, round_mean, round_error);
+    TableRow peak_row{
+        "Φ largest at S_m (L/r = 9.657)", "yes",
+        fmt::format("Φ(S_m) = {}; largest: L/r = {:g}, {}",
+                    value_pm(p.slope_deg, p.error_deg, 2, "°"), top->l_over_r,
+                    value_pm(top->slope_deg, top->error_deg, 2, "°")),
+        largest_at_peak(tested),
+        "criterion: reproduced if every other shape is flatter by more than 2σ, not reproduced "
+        "if one is steeper by more than 2σ (σ with t on each shape's seeds)"};
+    if (peak_row.verdict == Verdict::undetermined) {
+      // Taking the measured slopes as true: a shape steeper than S_m decides the row (not
+      // reproduced) once it separates, the steepest first; if none is steeper, every shape
+      // must separate, the nearest last.
+      const db::ShapePoint* nearest = nullptr;
+      if (&*top != &p) {
+        nearest = &*top;
+      } else {
+        for (std::size_t i = 0; i < points.size(); ++i)
+          if (i != *peak && (!nearest || std::fabs(points[i].slope_deg - p.slope_deg) <
+                                             std::fabs(nearest->slope_deg - p.slope_deg)))
+            nearest = &points[i];
+      }
+      if (nearest) {
+        const double root = std::sqrt(static_cast<double>(seeds));
+        peak_row.to_decide = to_decide_text(analysis::seeds_each_to_decide(
+                                                std::fabs(nearest->slope_deg - p.slope_deg),
+                                                p.error_deg * root, nearest->error_deg * root),
+                                            seeds, "seeds per shape") +
+                             fmt::format(" (L/r = {:g} against S_m)", nearest->l_over_r);
+      }
+    }
+    peak_row.integrator = integrator;
+    section.rows.push_back(peak_row);
+    const BetweenCount between = between_round_and_peak(tested, round_mean, round_error);
     section.rows.push_back(
         {std::string(row_name::between_round_and_peak), "yes",
          fmt::format("round grains {}; of {} shapes {} steeper than them by more than 2σ, {} "
                      "flatter, {} steeper than Φ(S_m)",
-                     value_pm(round_mean, round_error, 2, "°"), points.size(), between.above_round,
-                     between.below_round, between.above_peak),
+                     value_pm(round_mean, figure->round_error_deg, 2, "°"), points.size(),
+                     between.above_round, between.below_round, between.above_peak),
          between.verdict,
          "criterion: reproduced if every shape is steeper than the round grains by more than 2σ "
          "and none steeper than Φ(S_m); not reproduced if one is flatter than the round grains "
-         "or steeper than Φ(S_m) by more than 2σ"});
+         "or steeper than Φ(S_m) by more than 2σ (σ with t on the seeds)",
+         "", integrator_of(ctx.database, selected.runs)});
   }
-  section.rows.push_back(
-      {std::string(row_name::shape_slope_both), "≈ 130°", fit_text(fits.combined),
-       fit_verdict(fits.combined),
-       "weights 1/se², scaled by χ²/dof; σ = 95 % half-width / 1.96; 130 read as ± 5"});
-  section.rows.push_back({"a in Φ = a·S + b, lower branch (L/r < 9.657)", "≈ 130°",
-                          fit_text(fits.lower), fit_verdict(fits.lower), ""});
   double largest_error = 0;
   for (const auto& p : points) largest_error = std::max(largest_error, p.error_deg);
+  LineTest both = line_describes_points(groups_of(*e, *figure, false), row_name::line_fits_both,
+                                        largest_error, seeds);
+  LineTest lower = line_describes_points(groups_of(*e, *figure, true), row_name::line_fits_lower,
+                                         largest_error, seeds);
+  // Over which shapes a line's slope is taken changes it when the points bend: the sub-ranges.
+  std::string sub_ranges;
+  for (const std::string& part :
+       {sub_range_slope(points, 2, 4, ShapeBranch::lower, "lower branch, L/r ≤ 4"),
+        sub_range_slope(points, 4, shape_peak_ratio, ShapeBranch::lower, "lower branch, L/r ≥ 4"),
+        sub_range_slope(points, 0, shape_peak_ratio, ShapeBranch::lower, "lower branch"),
+        sub_range_slope(points, shape_peak_ratio, 1e9, ShapeBranch::upper, "upper branch with S_m"),
+        sub_range_slope(points, 0, 1e9, std::nullopt, "both branches")})
+    if (!part.empty()) sub_ranges += (sub_ranges.empty() ? "" : "; ") + part;
+  // The slope of a line the same points reject is no measurement of the paper's a.
+  const auto slope_row = [&](std::string quantity, const db::ShapeLine& line,
+                             const LineTest& test) {
+    TableRow row{std::move(quantity), "≈ 130°", fit_text(line), fit_verdict(line),
+                 "weights 1/se², scaled by χ²/dof; σ = 95 % half-width / 1.96; 130 read as ± 5"};
+    row.integrator = integrator;
+    if (test.row.verdict == Verdict::disagree) {
+      row.verdict = Verdict::not_meaningful;
+      row.note = fmt::format("the line is rejected ({}); slopes over sub-ranges: {}", test.row.ours,
+                             sub_ranges);
+    } else if (row.verdict == Verdict::undetermined && line.fit) {
+      // compare_value decides once 2σ ≤ 30 % of 130; σ shrinks as 1/√seeds at best.
+      const double sigma = (line.fit->slope_ci95.high - line.fit->slope_ci95.low) / (2 * 1.96);
+      const double target = decisive_fraction * analysis::db::paper_shape_slope_deg / 2;
+      const double factor = sigma / target;
+      row.to_decide = fmt::format(
+          "about {:.0f} seeds per shape to bring σ of a below {:.1f}, if it falls as 1/√seeds "
+          "(slower if the means scatter about the line beyond their errors)",
+          std::ceil(static_cast<double>(seeds) * factor * factor), target);
+    }
+    return row;
+  };
+  section.rows.push_back(slope_row(std::string(row_name::shape_slope_both), fits.combined, both));
   section.rows.push_back(
-      line_describes_points(fits.combined, row_name::line_fits_both, largest_error));
-  section.rows.push_back(
-      line_describes_points(fits.lower, row_name::line_fits_lower, largest_error));
+      slope_row("a in Φ = a·S + b, lower branch (L/r < 9.657)", fits.lower, lower));
+  both.row.integrator = lower.row.integrator = integrator;
+  section.rows.push_back(both.row);
+  section.rows.push_back(lower.row);
   double low = INFINITY, high = -INFINITY;
   for (const auto& p : points) low = std::min(low, p.slope_deg), high = std::max(high, p.slope_deg);
-  const BandCount band = within_band(points, 13.0, 23.0, 0.5);  // "13°": δ = 0.5°
+  const BandCount band = within_band(tested, 13.0, 23.0, 0.5);  // "13°": δ = 0.5°
   section.rows.push_back(
       {std::string(row_name::mean_over_shapes), "13° … 23°",
        points.empty()
            ? "n/a"
            : fmt::format("{:.1f}° … {:.1f}° ({} of {} shapes within 12.5–23.5° at 2σ, {} outside)",
                          low, high, band.inside, points.size(), band.outside),
-       band.verdict, "experiment ≈ 25° (Bretz et al.)"});
+       band.verdict, "experiment ≈ 25° (Bretz et al.); σ with t on each shape's seeds", "",
+       integrator});
 
   section.body = fmt::format(
       "One point per shape: the mean over seeds of each run's Φ (Eq. 11–13) after the first "
@@ -222,6 +375,12 @@ FigureSection reproduce_fig11(const ReproduceContext& ctx,
   if (!skipped.empty()) section.body += "Left out:" + skipped + "\n\n";
   section.body += fmt::format("- both branches: {}\n- lower branch: {}\n- upper branch: {}\n\n",
                               fit_text(fits.combined), fit_text(fits.lower), fit_text(fits.upper));
+  section.body += fmt::format(
+      "Whether a line describes the points at all is tested apart: the scatter of the shapes' "
+      "means about an unweighted line through all piles against the seed spread pooled over the "
+      "shapes (lack-of-fit F test): both branches {}, lower branch {}. Slopes over sub-ranges "
+      "(weighted as above): {}.\n\n",
+      both.row.ours, lower.row.ours, sub_ranges.empty() ? "none" : sub_ranges);
   PlotSpec spec;
   spec.title = "Slope against shape value (Fig. 11)";
   spec.x_label = "shape value S";

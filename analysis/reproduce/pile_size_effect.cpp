@@ -89,15 +89,6 @@ MeanError composite_middle(const std::vector<PileFlank>& flanks, std::int64_t fr
   return mean_error(per_run);
 }
 
-// The largest of 1, 2, 5, 10, 20, 25, 50, 100, 200, 500 grains not above a tenth of the pile:
-// windows and the "large avalanche" threshold scale with the pile and stay round numbers.
-int tenth_of(std::int64_t grains) {
-  int best = 1;
-  for (int v : {1, 2, 5, 10, 20, 25, 50, 100, 200, 500})
-    if (v * 10 <= grains) best = v;
-  return best;
-}
-
 struct Drop {
   std::int64_t drop, avalanche;
   double slope_deg, d_slope_deg;
@@ -183,6 +174,13 @@ std::string first_large_text(const std::vector<std::int64_t>& first) {
 
 }  // namespace
 
+int tenth_of(std::int64_t grains) {
+  int best = 1;
+  for (int v : {1, 2, 5, 10, 20, 25, 50, 100, 200, 500})
+    if (v * 10 <= grains) best = v;
+  return best;
+}
+
 SizeEffect pile_size_effect(const ReproduceContext& ctx,
                             const std::vector<analysis::db::RunRow>& runs, int small, int large) {
   SizeEffect out;
@@ -229,9 +227,9 @@ SizeEffect pile_size_effect(const ReproduceContext& ctx,
   }
   out.markdown +=
       "The growing piles window by window: Φ, and the avalanches of at least a tenth of the "
-      "final pile's grains. dΦ below is the change of Φ in one drop (`d_slope_deg`). Sleeping "
-      "and the integrator are followed up apart, on piles grown without sleeping and with "
-      "Gear-6 (studies/paper/README.md, \"Why the 300-grain piles are steeper\").\n\n";
+      "final pile's grains. dΦ below is the change of Φ in one drop (`d_slope_deg`). What else "
+      "might make the piles differ from the paper's is measured, where it is, by the follow-up "
+      "studies at the end of this report.\n\n";
   std::string avalanche_why;
   for (const auto& [model, list] : grown) {
     const Windows w = windows_of(db, list);

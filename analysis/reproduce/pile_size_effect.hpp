@@ -14,6 +14,10 @@ struct SizeEffect {
   std::string why;       // what the tables say about the difference, for the summary row
 };
 
+// The largest of 1, 2, 5, 10, 20, 25, 50, 100, 200, 500 grains not above a tenth of the pile:
+// windows and the "large avalanche" threshold scale with the pile and stay round numbers.
+int tenth_of(std::int64_t grains);
+
 // runs: the done runs of Fig. 3; small and large: the two composite pile sizes compared.
 SizeEffect pile_size_effect(const ReproduceContext& ctx,
                             const std::vector<analysis::db::RunRow>& runs, int small, int large);

@@ -5,6 +5,10 @@
 
 #include <fmt/format.h>
 
+#include "analysis/seeds_to_decide.hpp"
+#include "sweep/store/schema.hpp"
+#include "sweep/store/statement.hpp"
+
 namespace sandpile::reproduce {
 
 std::string ReproduceContext::link(const std::filesystem::path& image) const {
@@ -51,6 +55,31 @@ FigureSection missing_section(FigureId id, const std::string& heading, const std
             Verdict::undetermined, "not computed"}}};
 }
 
+std::string integrator_of(const std::filesystem::path& database,
+                          const std::vector<analysis::db::RunRow>& runs) {
+  if (runs.empty() || !std::filesystem::exists(database)) return "";
+  store::SqliteDb db = store::open_store_read_only(database);
+  auto q = db.prepare(
+      "SELECT coalesce(json_extract(params_json, '$.scene.integrator'), ''), "
+      "coalesce(json_extract(params_json, '$.scene.steps_per_contact'), 0) FROM runs WHERE id = "
+      "?1");
+  std::set<std::string> names;
+  for (const auto& run : runs) {
+    q.reset();
+    q.bind_all(std::string_view(run.id));
+    if (!q.step()) continue;
+    const std::string integrator = q.column_text(0);
+    const auto steps = q.column_int(1);
+    std::string name = integrator == "verlet"  ? "Verlet"
+                       : integrator == "gear6" ? "Gear-6"
+                       : integrator.empty()    ? "the scene's integrator"
+                                               : integrator;
+    if (steps > 0) name += fmt::format(" at t_c/{}", steps);
+    names.insert(name);
+  }
+  return fmt::format("{}", fmt::join(names, " and "));
+}
+
 std::string value_pm(double value, double error, int digits, std::string_view unit) {
   if (!std::isfinite(value)) return "n/a";
   if (!std::isfinite(error)) return fmt::format("{:.{}f}{} (no error)", value, digits, unit);
@@ -60,6 +89,24 @@ std::string value_pm(double value, double error, int digits, std::string_view un
 std::string interval_text(analysis::Interval ci95, int digits) {
   if (!std::isfinite(ci95.low) || !std::isfinite(ci95.high)) return "n/a";
   return fmt::format("[{:.{}f}, {:.{}f}]", ci95.low, digits, ci95.high, digits);
+}
+
+std::string to_decide_text(std::optional<std::size_t> needed, std::size_t have,
+                           std::string_view unit) {
+  if (!needed)
+    return fmt::format(
+        "more than {} {} would be needed at 80 % power: the measured value lies at "
+        "the boundary of the decision",
+        analysis::max_seeds, unit);
+  if (*needed <= have)
+    return fmt::format(
+        "{} {} would decide it at 80 % power from the measured spread; {} are done, "
+        "so the measured value sits near a boundary by chance",
+        *needed, unit, have);
+  return fmt::format(
+      "{} more {} ({} in all) would decide it at 80 % power, from the measured "
+      "spread",
+      *needed - have, unit, *needed);
 }
 
 }  // namespace sandpile::reproduce

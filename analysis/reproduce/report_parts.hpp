@@ -6,6 +6,7 @@
 #include <optional>
 #include <set>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "analysis/db/analysis_record.hpp"
@@ -18,11 +19,30 @@
 namespace sandpile::reproduce {
 
 struct TableRow {
+  // A constructor rather than an aggregate: most rows give the first five fields only, and the
+  // last two are filled afterwards.
+  TableRow() = default;
+  TableRow(std::string quantity_, std::string paper_, std::string ours_, Verdict verdict_,
+           std::string note_ = "", std::string to_decide_ = "", std::string integrator_ = "")
+      : quantity(std::move(quantity_)),
+        paper(std::move(paper_)),
+        ours(std::move(ours_)),
+        verdict(verdict_),
+        note(std::move(note_)),
+        to_decide(std::move(to_decide_)),
+        integrator(std::move(integrator_)) {}
+
   std::string quantity;
   std::string paper;
   std::string ours;
   Verdict verdict = Verdict::undetermined;
   std::string note;  // why, in a few words, or what limits the comparison
+  // For an undetermined row: how many seeds (or which size) would decide it at 80 % power from
+  // the spread measured, or why none would (seeds_to_decide.hpp). Printed in its list.
+  std::string to_decide;
+  // The integrator of the runs the row is computed from ("Verlet at t_c/10", "Gear-6"); empty
+  // for rows from the geometry alone.
+  std::string integrator;
 };
 
 struct FigureSection {
@@ -66,7 +86,19 @@ FigureSection missing_section(FigureId id, const std::string& heading, const std
 
 // Numbers as the report prints them: fixed digits so that the text is the same every time.
 // "21.3 ± 0.4°" (unit "°"), "21.3° (no error)", "n/a" for NaN.
+// The integrators of these runs as the report names them, from their params_json
+// (scene.integrator, scene.steps_per_contact): "Gear-6", "Verlet at t_c/10", joined by " and "
+// when they differ.
+std::string integrator_of(const std::filesystem::path& database,
+                          const std::vector<analysis::db::RunRow>& runs);
+
 std::string value_pm(double value, double error, int digits, std::string_view unit = "");
 std::string interval_text(analysis::Interval ci95, int digits);  // "[−0.02, 0.01]"
+
+// "5 more seeds (10 in all) would decide it at 80 % power, from the measured spread", or, for no
+// answer, that more than analysis::max_seeds would be needed. unit: "seeds", "pairs",
+// "seeds per shape".
+std::string to_decide_text(std::optional<std::size_t> needed, std::size_t have,
+                           std::string_view unit);
 
 }  // namespace sandpile::reproduce

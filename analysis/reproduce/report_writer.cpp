@@ -5,8 +5,6 @@
 
 #include <fmt/format.h>
 
-#include "analysis/reproduce/known_reasons.hpp"
-
 namespace sandpile::reproduce {
 namespace {
 
@@ -48,37 +46,42 @@ std::string variant_caveat(Variant variant) {
   return "";
 }
 
-// The rows that disagree, said plainly, with what the evidence says about why.
+// The follow-ups that explain a row, one line each: their computed reason, or how far they got.
+std::string follow_up_lines(const ReportInputs& in, const std::string& quantity) {
+  std::string lines;
+  for (const auto& f : in.follow_ups)
+    for (const auto& row : f.explains)
+      if (row == quantity) lines += " Follow-up: " + follow_up_line(f) + ".";
+  return lines;
+}
+
+// The rows that disagree, said plainly, with what the follow-up studies measured about why.
 std::string disagreements(const ReportInputs& in) {
   std::string list;
   for (const auto& s : in.sections)
     for (const auto& r : s.rows)
-      if (r.verdict == Verdict::disagree) {
-        const std::string reason = known_reason(in.variant, r.quantity);
+      if (r.verdict == Verdict::disagree)
         list += fmt::format("- {}: the paper says {}, we find {}{}.{}\n", r.quantity, r.paper,
                             r.ours, r.note.empty() ? "" : fmt::format(" ({})", r.note),
-                            reason.empty() ? "" : " What we know of why: " + reason + ".");
-      }
+                            follow_up_lines(in, r.quantity));
   if (list.empty()) return "\nNo row disagrees with the paper.\n";
   std::string why;
   switch (in.variant) {
     case Variant::full:
-      why =
-          "Rows from the geometry (Fig. 10, Eq. 17) are exact; the others are measured at the "
-          "paper's sizes.";
+      why = "The rows are measured at the paper's sizes; the errata are listed apart below.";
       break;
     case Variant::medium:
       why =
-          "Rows from the geometry (Fig. 10, Eq. 17) are exact; the others are measured on the "
-          "medium variant's piles, which match the paper's composite sizes but not its round "
-          "grains (400 against 1800) or its platform (240 mm against 820 mm).";
+          "The rows are measured on the medium variant's piles, which match the paper's "
+          "composite sizes but not its round grains (400 against 1800) or its platform (240 mm "
+          "against 820 mm). A reason is given only where a follow-up study "
+          "(studies/paper/why/) measured it.";
       break;
     case Variant::quick:
     case Variant::ci:
       why =
-          "Except the geometry rows (Fig. 10, Eq. 17), which are exact and the same in every "
-          "variant, these are measured on piles far smaller than the paper's: small piles are "
-          "steeper and noisier, a small platform sheds single grains, and a few seeds give wide "
+          "These are measured on piles far smaller than the paper's: small piles are steeper "
+          "and noisier, a small platform sheds single grains, and a few seeds give wide "
           "errors. They are what small piles do, not evidence against the paper; the medium "
           "and full variants decide.";
       break;
@@ -86,19 +89,59 @@ std::string disagreements(const ReportInputs& in) {
   return fmt::format("\n### Where we disagree\n\n{}\n\n{}", why, list);
 }
 
-// The rows the data cannot decide, with the numbers that leave them open: "we do not know".
+// Printed formulas that contradict the paper's own text: not results we failed to reproduce.
+std::string errata(const ReportInputs& in) {
+  std::string list;
+  for (const auto& s : in.sections)
+    for (const auto& r : s.rows)
+      if (r.verdict == Verdict::erratum)
+        list += fmt::format("- {}: printed {}, computed {}{}.\n", r.quantity, r.paper, r.ours,
+                            r.note.empty() ? "" : fmt::format(" ({})", r.note));
+  if (list.empty()) return "";
+  return "\n### Errata of the paper\n\nPrinted formulas that contradict what the paper says "
+         "they compute (SPEC 8); not counted as not reproduced.\n\n" +
+         list;
+}
+
+// Numbers that the same report shows to have no meaning, with what is shown instead.
+std::string not_meaningful(const ReportInputs& in) {
+  std::string list;
+  for (const auto& s : in.sections)
+    for (const auto& r : s.rows)
+      if (r.verdict == Verdict::not_meaningful)
+        list += fmt::format("- {}: the paper says {}, we find {}{}.\n", r.quantity, r.paper, r.ours,
+                            r.note.empty() ? "" : fmt::format(" ({})", r.note));
+  if (list.empty()) return "";
+  return "\n### Not meaningful\n\nValues the report computes but whose premise its own tests "
+         "reject; no number of seeds turns them into a measurement of the paper's value.\n\n" +
+         list;
+}
+
+// The rows the data cannot decide, with the numbers that leave them open and what would decide.
 std::string undetermined(const ReportInputs& in) {
   std::string list;
   for (const auto& s : in.sections)
     for (const auto& r : s.rows)
       if (r.verdict == Verdict::undetermined)
-        list += fmt::format("- {}: the paper says {}, we find {}{}.\n", r.quantity, r.paper, r.ours,
-                            r.note.empty() ? "" : fmt::format(" ({})", r.note));
+        list += fmt::format("- {}: the paper says {}, we find {}{}.{}\n", r.quantity, r.paper,
+                            r.ours, r.note.empty() ? "" : fmt::format(" ({})", r.note),
+                            r.to_decide.empty() ? "" : " To decide: " + r.to_decide + ".");
   if (list.empty()) return "";
   return fmt::format(
       "\n### What we cannot decide\n\nThese tests have errors too wide, or too little data, to "
       "tell the paper's claim from its opposite. They are neither reproduced nor refuted.\n\n{}",
       list);
+}
+
+// Each follow-up study, analysed from its store: what it decides and how far it got.
+std::string follow_up_sections(const ReportInputs& in) {
+  if (in.follow_ups.empty()) return "";
+  std::string md =
+      "## Why we disagree: follow-up studies\n\nEach is a study of studies/paper/why/ with its "
+      "own store, analysed here at the current model version; its conclusion becomes the reason "
+      "of a row above only when all of its runs are done.\n\n";
+  for (const auto& f : in.follow_ups) md += fmt::format("### {}\n\n{}\n", f.heading, f.body);
+  return md;
 }
 
 }  // namespace
@@ -113,16 +156,21 @@ std::string figures_dir_name(Variant variant) {
 }
 
 std::string verdict_summary(const std::vector<FigureSection>& sections) {
-  int rows = 0, agree = 0, disagree = 0, open = 0;
+  int rows = 0, agree = 0, disagree = 0, open = 0, erratum = 0, meaningless = 0;
   for (const auto& s : sections)
     for (const auto& r : s.rows) {
       ++rows;
       agree += r.verdict == Verdict::agree;
       disagree += r.verdict == Verdict::disagree;
       open += r.verdict == Verdict::undetermined;
+      erratum += r.verdict == Verdict::erratum;
+      meaningless += r.verdict == Verdict::not_meaningful;
     }
-  return fmt::format("{} rows: {} reproduced, {} not reproduced, {} undetermined", rows, agree,
-                     disagree, open);
+  std::string text = fmt::format("{} rows: {} reproduced, {} not reproduced, {} undetermined", rows,
+                                 agree, disagree, open);
+  if (erratum > 0) text += fmt::format(", {} {}", erratum, erratum == 1 ? "erratum" : "errata");
+  if (meaningless > 0) text += fmt::format(", {} not meaningful", meaningless);
+  return text;
 }
 
 std::string report_markdown(const ReportInputs& in) {
@@ -144,21 +192,27 @@ std::string report_markdown(const ReportInputs& in) {
   md +=
       "## Paper against ours (SPEC section 7)\n\n"
       "Agreement: the paper prints bare values, taken to carry half a unit of their last digit "
-      "δ (\"≈ 21°\": δ = 0.5°; \"−1.4\": 0.05; \"130\": 5); ours carry their standard error σ. "
-      "A value is reproduced when |ours − paper| ≤ 2·√(σ² + δ²). Qualitative claims are tested "
+      "δ (\"≈ 21°\": δ = 0.5°; \"−1.4\": 0.05; \"130\": 5); ours carry their standard error σ, "
+      "widened to Student t when it rests on k seeds (σ·t₀.₉₇₅(k − 1)/1.96, so that 2σ is the "
+      "t interval). A value is reproduced when |ours − paper| ≤ 2·√(σ² + δ²). Two values from "
+      "the same piles are compared as paired differences. Qualitative claims are tested "
       "on 95 % intervals or as the note says, with three answers: reproduced, not reproduced, "
       "and undetermined when the interval is too wide to tell the claim from its opposite (an "
       "interval that merely contains the claimed value reproduces nothing); a claim about "
       "slopes is decided against a difference of 1°, the paper's resolution. A value is "
       "undetermined too when there is too little data, or an error so large (2σ above 30 % of "
       "|paper value|) that agreement would say little.\n\n"
-      "| quantity | paper | ours | verdict | criterion, notes |\n|---|---|---|---|---|\n";
+      "| quantity | paper | ours | verdict | runs' integrator | criterion, notes |\n"
+      "|---|---|---|---|---|---|\n";
   for (const auto& s : in.sections)
     for (const auto& r : s.rows)
-      md += fmt::format("| {} | {} | {} | {} | {} |\n", cell(r.quantity), cell(r.paper),
-                        cell(r.ours), verdict_text(r.verdict), cell(r.note));
+      md += fmt::format("| {} | {} | {} | {} | {} | {} |\n", cell(r.quantity), cell(r.paper),
+                        cell(r.ours), verdict_text(r.verdict),
+                        r.integrator.empty() ? "–" : cell(r.integrator), cell(r.note));
   md += disagreements(in);
   md += undetermined(in);
+  md += not_meaningful(in);
+  md += errata(in);
 
   md +=
       "\n## Cost of the runs\n\nFrom the database (`runs.wall_s` of the done runs and the "
@@ -183,6 +237,7 @@ std::string report_markdown(const ReportInputs& in) {
           : "no runs done yet");
 
   for (const auto& s : in.sections) md += fmt::format("## {}\n\n{}\n", s.heading, s.body);
+  md += follow_up_sections(in);
 
   md +=
       "## Where we depart from the paper, and why (SPEC section 8)\n\n"
@@ -193,7 +248,7 @@ std::string report_markdown(const ReportInputs& in) {
       "The literal forms are not run here, so the report cannot say how much they would "
       "change.\n"
       "- **Eq. 17.** Its printed second branch is garbled: it does not keep the grain mass "
-      "(the Fig. 10 rows above, printed formula against disk areas). The first branch and the "
+      "(the errata above, printed formula against disk areas). The first branch and the "
       "corrected second branch agree with the areas; we compute the density from the "
       "areas (SPEC 8.4).\n"
       "- **Exponents.** The paper's m ≈ −1.4 is a line through a log-log histogram, which is "

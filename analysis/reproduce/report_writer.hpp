@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "analysis/reproduce/follow_up_registry.hpp"
 #include "analysis/reproduce/report_parts.hpp"
 #include "analysis/reproduce/study_runner.hpp"
 
@@ -23,11 +24,13 @@ struct ReportInputs {
   std::string model_version;  // SANDPILE_MODEL_VERSION of the build: only its runs are reported
   std::size_t bootstrap_replicates = 0;
   std::vector<FigureSection> sections;
+  std::vector<FollowUpSection> follow_ups;  // follow_up_registry.hpp, analysed from their stores
 };
 
 std::string report_markdown(const ReportInputs& inputs);
 
-// "14 rows: 9 reproduced, 3 not reproduced, 2 undetermined".
+// "14 rows: 9 reproduced, 3 not reproduced, 2 undetermined, 1 erratum, 1 not meaningful" (the
+// last two only when there are such rows).
 std::string verdict_summary(const std::vector<FigureSection>& sections);
 
 // The report's file name in its directory: REPORT.md, REPORT-quick.md, REPORT-ci.md.

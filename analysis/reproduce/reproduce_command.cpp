@@ -23,13 +23,13 @@ namespace {
 
 struct Options {
   bool quick = false, medium = false, ci = false, no_run = false, quiet = false;
-  std::string db, out, only, studies = "studies/paper";
+  std::string db, out, only, why, studies = "studies/paper";
   int threads = 0;
   std::size_t bootstrap = 1000;
 };
 
-FigureSection section_of(FigureId id, const ReproduceContext& ctx,
-                         const std::vector<std::string>& studies) {
+FigureSection figure_section(FigureId id, const ReproduceContext& ctx,
+                             const std::vector<std::string>& studies) {
   switch (id) {
     case FigureId::fig2:
       return reproduce_fig2(ctx, studies);
@@ -47,6 +47,21 @@ FigureSection section_of(FigureId id, const ReproduceContext& ctx,
       return reproduce_fig11(ctx, studies);
   }
   return missing_section(id, "?", "unknown figure");
+}
+
+// Every measured row names the integrator of its runs; the figures that compare sets name it
+// per set themselves, the others take the one of all their runs.
+FigureSection section_of(FigureId id, const ReproduceContext& ctx,
+                         const std::vector<std::string>& studies) {
+  FigureSection section = figure_section(id, ctx, studies);
+  if (studies.empty() || !std::filesystem::exists(ctx.database)) return section;
+  auto reader = analysis::db::ResultsReader::open(ctx.database);
+  if (!reader) return section;
+  const std::string integrator =
+      integrator_of(ctx.database, done_runs_of(*reader, studies, ctx.run_ids).runs);
+  for (auto& row : section.rows)
+    if (row.integrator.empty()) row.integrator = integrator;
+  return section;
 }
 
 std::string command_text(const Options& o, Variant variant) {
@@ -134,6 +149,10 @@ void run(const Options& o) {
     if (!o.quiet) fmt::print(stderr, "sandpile reproduce: analysing {}\n", figure(id).key);
     report.sections.push_back(section_of(id, ctx, names));
   }
+  // The follow-up studies are not run here (each is its own long `sandpile run`); their stores
+  // are read as they are.
+  report.follow_ups = reproduce_follow_ups(
+      {variant, studies_dir, o.why.empty() ? studies_dir / "why" : std::filesystem::path(o.why)});
   report.costs = study_costs(db, studies);
   report.sweep_span_s = sweep_span_s(db, studies);
   report.code_versions = code_versions(db, studies);
@@ -179,6 +198,9 @@ void register_reproduce_command(CLI::App& app) {
   cmd->add_option("--db", o->db,
                   "Result store (default: STUDIES/paper.sqlite, paper-medium.sqlite, "
                   "paper-quick.sqlite, paper-ci.sqlite)");
+  cmd->add_option("--why", o->why,
+                  "Directory of the follow-up stores (default: STUDIES/why); the report names them "
+                  "by their place in the repository, so copies elsewhere give the same text");
   cmd->add_option("--out", o->out, "Directory of the report and its figures (default: STUDIES)");
   cli::default_in_words(cmd->add_option("--threads", o->threads,
                                         "Worker threads for runs and bootstraps (default: all "

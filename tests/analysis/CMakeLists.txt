@@ -8,15 +8,19 @@ sandpile_add_test(analysis_tests
     test_contact_overlaps.cpp
     test_discrete_lognormal.cpp
     test_discrete_power_law.cpp
+    test_few_seeds.cpp
     test_flank_profile.cpp
     test_hurwitz_zeta.cpp
     test_integer_series_file.cpp
+    test_lack_of_fit.cpp
     test_likelihood_ratio.cpp
     test_linear_fit.cpp
     test_log_binning.cpp
+    test_no_measured_numbers.cpp
     test_plot.cpp
     test_power_law_bootstrap.cpp
     test_power_law_fit.cpp
+    test_seeds_to_decide.cpp
     test_two_sample.cpp
     test_waiting_times.cpp
   LIBS sandpile_analysis
@@ -43,9 +47,9 @@ if(TARGET sandpile_reproduce)
     SOURCES
       reproduce/test_agreement.cpp
       reproduce/test_figure_registry.cpp
-      reproduce/test_known_reasons.cpp
       reproduce/test_report.cpp
       reproduce/test_shape_verdicts.cpp
+      reproduce/test_why_integrator.cpp
     LIBS sandpile_reproduce
     LABELS analysis)
 endif()

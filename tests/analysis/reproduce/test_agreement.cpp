@@ -124,6 +124,33 @@ TEST(Agreement, VerdictTextsAreTheTableCells) {
   EXPECT_EQ(verdict_text(Verdict::agree), "reproduced");
   EXPECT_EQ(verdict_text(Verdict::disagree), "**not reproduced**");
   EXPECT_EQ(verdict_text(Verdict::undetermined), "undetermined");
+  EXPECT_EQ(verdict_text(Verdict::erratum), "erratum");
+  EXPECT_EQ(verdict_text(Verdict::not_meaningful), "not meaningful");
+}
+
+TEST(Agreement, ExceedsOnAPairedIntervalHasThreeAnswers) {
+  // Round grains Φ(200) − Φ(400), issue #34: paired 95 % [−0.12, 5.01] is undetermined, though
+  // 2.44 ± 0.92° passes the z rule (2.44 > 1.96·0.92).
+  EXPECT_EQ(exceeds_interval({-0.12, 5.01}, 1.0), Verdict::undetermined);
+  EXPECT_EQ(exceeds(2.44, 0.0, 0.92 * 1.96 / 2, 1.0), Verdict::agree);
+  EXPECT_EQ(exceeds_interval({0.3, 5.0}, 1.0), Verdict::agree);
+  EXPECT_EQ(exceeds_interval({-2.0, 0.9}, 1.0), Verdict::disagree);
+  EXPECT_EQ(exceeds_interval({std::nan(""), 1.0}, 1.0), Verdict::undetermined);
+}
+
+TEST(Agreement, APairedSizeDifferenceThatTouchesTheMarginIsUndetermined) {
+  // Φ(300) − Φ(1100), issue #34: as two samples 3.22 ± 0.83°, [1.59, 4.85], not reproduced;
+  // paired with t(4), [0.55, 5.88], which reaches inside ±1°.
+  EXPECT_EQ(negligible(interval95(3.22, 0.83), 1.0), Verdict::disagree);
+  EXPECT_EQ(negligible({0.55, 5.88}, 1.0), Verdict::undetermined);
+}
+
+TEST(Agreement, DistanceToDecideIsToTheBoundaryTheIntervalMustClear) {
+  EXPECT_DOUBLE_EQ(distance_to_decide_negligible(3.22, 1.0), 2.22);  // to lie wholly outside
+  EXPECT_DOUBLE_EQ(distance_to_decide_negligible(-0.3, 1.0), 0.7);   // to lie within
+  EXPECT_DOUBLE_EQ(distance_to_decide_exceeds(2.44, 1.0), 2.44);     // to clear 0
+  EXPECT_DOUBLE_EQ(distance_to_decide_exceeds(0.2, 1.0), 0.8);       // to fall below 1
+  EXPECT_TRUE(std::isnan(distance_to_decide_negligible(std::nan(""), 1.0)));
 }
 
 }  // namespace

@@ -65,8 +65,9 @@ TEST(Reproduce, TinyReportRegeneratesIdentically) {
   EXPECT_NE(first.find("| S(L/r = 4) (Fig. 10) | 0.216 | 0.21639 | reproduced |"),
             std::string::npos)
       << first;
+  // A misprint is an erratum, listed apart, not a result we failed to reproduce.
   EXPECT_NE(first.find("Eq. 17 second branch | 1.5335 (printed formula) | 0.6250 (disk areas) | "
-                       "**not reproduced** |"),
+                       "erratum |"),
             std::string::npos);
   EXPECT_NE(first.find("| `paper-ci-fig11` | "), std::string::npos);
   EXPECT_NE(first.find(fmt::format("Model version {} (", sweep::model_version())),
@@ -164,8 +165,8 @@ TEST(ReportWriter, TableCellsEscapePipesAndCountVerdicts) {
                           {"e", "yes", "4 ± 9", Verdict::undetermined, "wide"}}});
   in.model_version = "8";
   const std::string md = report_markdown(in);
-  EXPECT_NE(md.find("| a\\|b | 1 | 2 | reproduced |  |"), std::string::npos) << md;
-  EXPECT_NE(md.find("| c | 1 | 3 | **not reproduced** | n |"), std::string::npos);
+  EXPECT_NE(md.find("| a\\|b | 1 | 2 | reproduced | – |  |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| c | 1 | 3 | **not reproduced** | – | n |"), std::string::npos);
   EXPECT_NE(md.find("3 rows: 1 reproduced, 1 not reproduced, 1 undetermined"), std::string::npos);
   EXPECT_NE(md.find("Model version 8 ("), std::string::npos);
   EXPECT_NE(md.find("### What we cannot decide"), std::string::npos);
@@ -180,6 +181,113 @@ TEST(ReportWriter, TableCellsEscapePipesAndCountVerdicts) {
   in.variant = Variant::medium;
   EXPECT_NE(report_markdown(in).find("# Reproducing Buchholtz & Pöschel (1994), medium variant"),
             std::string::npos);
+}
+
+TEST(ReportWriter, ErrataAndMeaninglessRowsAreListedApartAndUndecidedOnesSayWhatWouldDecide) {
+  ReportInputs in;
+  in.variant = Variant::medium;
+  in.command = "sandpile reproduce --medium";
+  in.database = "x.sqlite";
+  TableRow open{"e", "yes", "4 ± 9", Verdict::undetermined, "wide"};
+  open.to_decide = "12 more piles (17 in all) would decide it at 80 % power";
+  TableRow slope{"a", "≈ 130°", "66", Verdict::not_meaningful, "the line is rejected"};
+  slope.integrator = "Verlet at t_c/10";
+  in.sections.push_back(
+      {FigureId::fig11,
+       "Fig. 11",
+       "body\n",
+       {open,
+        slope,
+        {"Eq. 17", "1.5 (printed formula)", "0.6 (disk areas)", Verdict::erratum, "SPEC 8.4"},
+        {"Φ(1100)", "≈ 21°", "23", Verdict::disagree, ""}}});
+  FollowUpSection follow;
+  follow.heading = "Does the integrator change the 1100-grain pile?";
+  follow.done = 5, follow.planned = 16;
+  follow.explains = {"Φ(1100)"};
+  follow.body = "the per-pile table\n";
+  in.follow_ups.push_back(follow);
+  const std::string md = report_markdown(in);
+  EXPECT_NE(md.find("4 rows: 0 reproduced, 1 not reproduced, 1 undetermined, 1 erratum, 1 not "
+                    "meaningful"),
+            std::string::npos)
+      << md;
+  EXPECT_NE(md.find("### Errata of the paper"), std::string::npos);
+  EXPECT_NE(md.find("- Eq. 17: printed 1.5 (printed formula), computed 0.6 (disk areas) (SPEC "
+                    "8.4).\n"),
+            std::string::npos);
+  EXPECT_NE(md.find("### Not meaningful"), std::string::npos);
+  EXPECT_NE(md.find("| a | ≈ 130° | 66 | not meaningful | Verlet at t_c/10 |"), std::string::npos);
+  EXPECT_NE(md.find(" To decide: 12 more piles (17 in all) would decide it at 80 % power."),
+            std::string::npos);
+  // A row a follow-up explains says how far the follow-up got until it is done.
+  EXPECT_NE(md.find("- Φ(1100): the paper says ≈ 21°, we find 23. Follow-up: Does the integrator "
+                    "change the 1100-grain pile?: under way, 5 of 16 runs done.\n"),
+            std::string::npos)
+      << md;
+  EXPECT_NE(md.find("## Why we disagree: follow-up studies"), std::string::npos);
+  EXPECT_NE(md.find("the per-pile table"), std::string::npos);
+  // Done, the follow-up's computed reason replaces the progress.
+  in.follow_ups[0].complete = true;
+  in.follow_ups[0].reason = "Gear-6 − Verlet: 0.10 ± 0.20";
+  EXPECT_NE(report_markdown(in).find("Follow-up: Gear-6 − Verlet: 0.10 ± 0.20 (Does the "),
+            std::string::npos);
+}
+
+// The medium report from the committed store (model version 9): the verdicts issue #34 found
+// overclaimed are now what their own rules say, and the line test is the lack-of-fit F test.
+TEST(Reproduce, MediumVerdictsFromTheCommittedStore) {
+  const auto store = paper_dir / "paper-medium.sqlite";
+  if (!std::filesystem::exists(store)) GTEST_SKIP() << "no " << store;
+  if (sweep::model_version() != std::string_view("9"))
+    GTEST_SKIP() << "the committed medium store is model version 9";
+  analysis::testing::TempDir dir;
+  std::filesystem::copy_file(store, dir.path() / "medium.sqlite");
+  const auto out = dir.path() / "out";
+  const std::string command = fmt::format(
+      "'{}' reproduce --medium --no-run --only fig3,fig10,fig11 --bootstrap 0 --studies '{}' "
+      "--db '{}' --out '{}' --why '{}' -q",
+      SANDPILE_BINARY, paper_dir.string(), (dir.path() / "medium.sqlite").string(), out.string(),
+      (dir.path() / "why").string());
+  ASSERT_EQ(std::system(command.c_str()), 0) << command;
+  const std::string report = read(out / "REPORT-medium.md");
+  const auto row = [&](std::string_view start) {
+    const auto at = report.find(fmt::format("| {} |", start));
+    return at == std::string::npos ? std::string("(no row)")
+                                   : report.substr(at, report.find('\n', at) - at);
+  };
+  // Paired by pile: 3.22 ± 0.96°, t(4) 95 % [0.55, 5.88]: reaches inside ±1°.
+  const std::string size = row("Φ(N = 300) − Φ(N = 1100), composite grains");
+  EXPECT_NE(size.find("3.22 ± 0.96°, 95 % [0.55, 5.88]"), std::string::npos) << size;
+  EXPECT_NE(size.find("| undetermined |"), std::string::npos) << size;
+  // The issue's [−0.12, 5.01] is the same interval: its lower end is −0.1251.
+  const std::string round = row("Φ, round grains with friction, N = 200 and 400");
+  EXPECT_NE(round.find("2.44 ± 0.92°, 95 % [-0.13, 5.01]"), std::string::npos) << round;
+  EXPECT_NE(round.find("| undetermined |"), std::string::npos) << round;
+  // Over both branches the line is rejected by F(7, 36) = 4.06, p = 0.002: its slope is not
+  // meaningful; on the lower branch p = 0.012 leaves the line undetermined.
+  const std::string line = row("Φ = a·S + b describes the points, both branches");
+  EXPECT_NE(line.find("F(7, 36) = 4.06, p = 0.002"), std::string::npos) << line;
+  EXPECT_NE(line.find("**not reproduced**"), std::string::npos) << line;
+  const std::string lower = row("Φ = a·S + b describes the points, lower branch");
+  EXPECT_NE(lower.find("F(4, 24) = "), std::string::npos) << lower;
+  EXPECT_NE(lower.find("p = 0.012"), std::string::npos) << lower;
+  EXPECT_NE(lower.find("| undetermined |"), std::string::npos) << lower;
+  EXPECT_NE(row("a in Φ = a·S + b, both branches").find("| not meaningful |"), std::string::npos);
+  EXPECT_NE(row("ρ/ρ0 for L/r = 2.5 keeping the mass of L/r = 4, Eq. 17 second branch")
+                .find("| erratum |"),
+            std::string::npos);
+  // Every undetermined row of the list says what would decide it.
+  const auto list = report.find("### What we cannot decide");
+  ASSERT_NE(list, std::string::npos);
+  const std::string open = report.substr(list, report.find("\n### ", list + 1) - list);
+  for (std::size_t at = open.find("\n- "); at != std::string::npos;
+       at = open.find("\n- ", at + 1)) {
+    const std::string item = open.substr(at + 1, open.find('\n', at + 1) - at - 1);
+    EXPECT_NE(item.find(" To decide: "), std::string::npos) << item;
+  }
+  // And it is the same text again.
+  ASSERT_EQ(std::system(command.c_str()), 0);
+  EXPECT_EQ(read(out / "REPORT-medium.md"), report);
 }
 
 }  // namespace

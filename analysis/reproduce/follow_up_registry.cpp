@@ -1,0 +1,73 @@
+// The follow-up table and the dispatch to each study's analysis.
+#include "analysis/reproduce/follow_up_registry.hpp"
+
+#include <algorithm>
+
+#include <fmt/format.h>
+
+#include "analysis/reproduce/row_names.hpp"
+#include "analysis/reproduce/why_integrator.hpp"
+
+namespace sandpile::reproduce {
+
+std::vector<std::string> FollowUpStudy::explains(Variant variant) const {
+  switch (id) {
+    case FollowUpId::integrator_1100:
+      return {row_name::composite_slope(pile_sizes(variant).composite_large)};
+  }
+  return {};
+}
+
+const std::vector<FollowUpStudy>& follow_up_studies() {
+  static const std::vector<FollowUpStudy> table{
+      {FollowUpId::integrator_1100,
+       "integrator_1100",
+       "Does the integrator change the 1100-grain pile?",
+       "whether Gear-6 at its default step (the paper's integrator) and velocity Verlet at "
+       "t_c/10 (the medium variant's composite piles) give the same Φ at N = 1100 within ±1°, "
+       "pile by pile on the same seeds",
+       {Variant::medium, Variant::full}},
+  };
+  return table;
+}
+
+std::filesystem::path follow_up_study_file(const std::filesystem::path& studies_dir,
+                                           const FollowUpStudy& study) {
+  return studies_dir / "why" / fmt::format("{}.toml", study.key);
+}
+
+std::filesystem::path follow_up_store(const std::filesystem::path& why_dir,
+                                      const FollowUpStudy& study) {
+  return why_dir / fmt::format("{}.sqlite", study.key);
+}
+
+std::string follow_up_store_name(const FollowUpStudy& study) {
+  return fmt::format("studies/paper/why/{}.sqlite", study.key);
+}
+
+std::vector<FollowUpSection> reproduce_follow_ups(const FollowUpContext& ctx) {
+  std::vector<FollowUpSection> out;
+  for (const auto& study : follow_up_studies()) {
+    if (std::find(study.variants.begin(), study.variants.end(), ctx.variant) ==
+        study.variants.end())
+      continue;
+    FollowUpSection section;
+    switch (study.id) {
+      case FollowUpId::integrator_1100:
+        section = reproduce_why_integrator(ctx, study);
+        break;
+    }
+    section.explains = study.explains(ctx.variant);
+    out.push_back(std::move(section));
+  }
+  return out;
+}
+
+std::string follow_up_line(const FollowUpSection& section) {
+  if (section.complete && !section.reason.empty())
+    return fmt::format("{} ({})", section.reason, section.heading);
+  return fmt::format("{}: under way, {} of {} runs done", section.heading, section.done,
+                     section.planned);
+}
+
+}  // namespace sandpile::reproduce
