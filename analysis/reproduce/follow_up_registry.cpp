@@ -66,6 +66,8 @@ std::vector<FollowUpSection> reproduce_follow_ups(const FollowUpContext& ctx) {
 std::string follow_up_line(const FollowUpSection& section) {
   if (section.complete && !section.reason.empty())
     return fmt::format("{} ({})", section.reason, section.heading);
+  if (!section.store_found)
+    return fmt::format("{}: under way, its store is not in the repository yet", section.heading);
   return fmt::format("{}: under way, {} of {} runs done", section.heading, section.done,
                      section.planned);
 }

@@ -44,8 +44,9 @@ struct FollowUpSection {
   std::string heading;
   std::string body;  // markdown
   std::size_t done = 0, planned = 0;
-  bool complete = false;  // every planned run done: its conclusion may be printed as a reason
-  std::string reason;     // one sentence for the rows it explains, computed; empty if none
+  bool complete = false;     // every planned run done: its conclusion may be printed as a reason
+  bool store_found = false;  // the store exists where it was read
+  std::string reason;        // one sentence for the rows it explains, computed; empty if none
   std::vector<std::string> explains;
 };
 

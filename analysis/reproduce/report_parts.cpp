@@ -52,7 +52,8 @@ FigureSection missing_section(FigureId id, const std::string& heading, const std
           heading,
           fmt::format("Not computed: {}.\n", why),
           {{heading, "(the figure's claims)", fmt::format("no result: {}", why),
-            Verdict::undetermined, "not computed"}}};
+            Verdict::undetermined, "not computed",
+            "the figure's runs, which the same command without --no-run runs"}}};
 }
 
 std::string integrator_of(const std::filesystem::path& database,

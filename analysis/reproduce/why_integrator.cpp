@@ -143,6 +143,7 @@ FollowUpSection reproduce_why_integrator(const FollowUpContext& ctx, const Follo
   FollowUpSection s;
   s.id = study.id;
   s.heading = std::string(study.title);
+  s.store_found = true;
   s.done = done.size();
   s.planned = plan.runs.size();
   s.complete = s.done == s.planned && s.planned > 0;

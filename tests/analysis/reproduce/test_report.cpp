@@ -203,6 +203,7 @@ TEST(ReportWriter, ErrataAndMeaninglessRowsAreListedApartAndUndecidedOnesSayWhat
   FollowUpSection follow;
   follow.heading = "Does the integrator change the 1100-grain pile?";
   follow.done = 5, follow.planned = 16;
+  follow.store_found = true;
   follow.explains = {"Φ(1100)"};
   follow.body = "the per-pile table\n";
   in.follow_ups.push_back(follow);

@@ -58,7 +58,9 @@ TEST(WhyIntegrator, AStoreWithoutItsRunsIsUnderWay) {
   EXPECT_EQ(s.done, 0u);
   EXPECT_EQ(s.planned, 16u);
   EXPECT_TRUE(s.reason.empty());
-  EXPECT_EQ(follow_up_line(s), std::string(study.title) + ": under way, 0 of 16 runs done");
+  EXPECT_FALSE(s.store_found);
+  EXPECT_EQ(follow_up_line(s),
+            std::string(study.title) + ": under way, its store is not in the repository yet");
   EXPECT_NE(s.body.find("studies/paper/why/integrator_1100.sqlite"), std::string::npos) << s.body;
 }
 
