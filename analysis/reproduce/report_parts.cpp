@@ -48,12 +48,12 @@ StudyRuns done_runs_of(analysis::db::ResultsReader& reader, const std::vector<st
 
 FigureSection missing_section(FigureId id, const std::string& heading, const std::string& why) {
   // Its claims are not dropped from the table: they are undetermined until the runs exist.
-  return {id,
-          heading,
-          fmt::format("Not computed: {}.\n", why),
-          {{heading, "(the figure's claims)", fmt::format("no result: {}", why),
-            Verdict::undetermined, "not computed",
-            "the figure's runs, which the same command without --no-run runs"}}};
+  return {
+      id,
+      heading,
+      fmt::format("Not computed: {}.\n", why),
+      {{heading, "(the figure's claims)", fmt::format("no result: {}", why), Verdict::undetermined,
+        "not computed", "the figure's runs, which the same command without --no-run runs"}}};
 }
 
 std::string integrator_of(const std::filesystem::path& database,
