@@ -112,7 +112,10 @@ FollowUpSection reproduce_why_integrator(const FollowUpContext& ctx, const Follo
   for (const auto& [seed, arms] : arms_of_seed) pairs_planned += arms == 2;
   const auto store = follow_up_store(ctx.why_dir, study);
   if (!std::filesystem::exists(store))
-    return not_there(study, plan.runs.size(), "the store is not there (0 runs done)");
+    return not_there(study, plan.runs.size(),
+                     fmt::format("the store is not in the repository yet, so none of its {} runs "
+                                 "is reported",
+                                 plan.runs.size()));
   auto reader = analysis::db::ResultsReader::open(store);
   if (!reader) return not_there(study, plan.runs.size(), reader.error().message);
   auto rows = reader->select_runs({plan.name, {}});
