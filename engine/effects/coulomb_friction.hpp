@@ -19,6 +19,8 @@ namespace sandpile {
 struct CoulombFriction {
   static constexpr std::string_view name = "friction";
   static constexpr bool needs_rotation = true;
+  // 2: the step is bounded by the spin of a disk against six contacts (add_pair_kinds).
+  static constexpr int revision = 2;
 
   // F_S = −sign(v_t)·min(γ_s m_eff |v_t|, μ |F_N|), with F_N including its damping part
   // (as LAMMPS gran/hooke).
@@ -33,6 +35,15 @@ struct CoulombFriction {
     // Sliding of two disks with I = m r²/2: the tangential speed relaxes at 3γ_s.
     kinds.push_back({"tangential damping", 0.0, c.material.tangential_damping, m.lightest_disk / 2,
                      PairKind::Mode::tangential});
+    // A disk spinning against n contacts, each with a fixed body (the platform, a sleeper) or a
+    // neighbour spinning the same way, is braked at 2n·γ_s: the single pair's 3γ_s understates
+    // it from two contacts on. At a step stable only for the pair, the friction of a loaded
+    // disk in the packing overshoots every step, and the Coulomb cap holds it in a two-step
+    // cycle that never decays (studies/paper/why/README.md, "Round grains that never rest").
+    // Six contacts, the most equal disks can have; the stable fraction of the derived step
+    // covers seven.
+    kinds.push_back({"spin against six contacts", 0.0, 2 * 6 * c.material.tangential_damping,
+                     m.lightest_disk, PairKind::Mode::spin, true});
   }
 };
 

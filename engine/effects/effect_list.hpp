@@ -10,6 +10,7 @@
 
 #include <array>
 #include <cstddef>
+#include <string>
 #include <string_view>
 
 #include "engine/effects/coulomb_friction.hpp"
@@ -97,6 +98,29 @@ inline constexpr auto effect_names = [] {
   AllEffects::for_each([&]<class E>() { out[k++] = {E::name, effect_bit<E>()}; });
   return out;
 }();
+
+// An effect's revision: 1 unless it declares `static constexpr int revision`. A change of one
+// effect's results bumps its revision instead of the model version, so that only the runs of
+// scenes with that effect are renamed (sweep/study/run_identity.hpp).
+template <class E>
+constexpr int effect_revision() {
+  if constexpr (requires { E::revision; })
+    return E::revision;
+  else
+    return 1;
+}
+
+// The effects of the set whose revision is above 1, as "name.revision" joined by spaces, in
+// list order; empty when every effect of the set is at its first revision.
+inline std::string revised_effects(unsigned mask) {
+  std::string out;
+  AllEffects::for_each([&]<class E>() {
+    if (!effect_on<E>(mask) || effect_revision<E>() == 1) return;
+    if (!out.empty()) out += ' ';
+    out += std::string(E::name) + '.' + std::to_string(effect_revision<E>());
+  });
+  return out;
+}
 
 // Why the effect set cannot be a scene of this grain model: the first rule broken, in list
 // order; empty when it can.

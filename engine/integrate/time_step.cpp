@@ -30,7 +30,7 @@ TimeStep time_step_from_pairs(const std::vector<PairKind>& kinds, double steps_p
   TimeStep best{
       std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity(), {}};
   for (const auto& k : kinds) {
-    if (k.mode == PairKind::Mode::tangential || k.stability_only)
+    if (k.mode != PairKind::Mode::normal || k.stability_only)
       continue;  // bounded by stability only
     const double tc = k.contact_time();
     if (tc < best.contact_time_s) best = {tc / steps_per_contact, tc, k.name};
@@ -58,6 +58,11 @@ TestSystem test_system(const IntegratorChoice& choice, const PairKind& kind) {
     s.C.resize(2, 2);
     s.C << g, -g, -2 * g, 2 * g;
     s.values = {choice.translation_values, choice.rotation_values};
+  } else if (kind.mode == PairKind::Mode::spin) {
+    // φ̈ = −γ φ̇, φ = r ω: the damping rate already sums the disk's contacts.
+    s.K = Eigen::MatrixXd::Zero(1, 1);
+    s.C = Eigen::MatrixXd::Constant(1, 1, kind.damping_rate);
+    s.values = {choice.rotation_values};
   } else {
     s.K = Eigen::MatrixXd::Constant(1, 1, kind.stiffness / kind.effective_mass);
     s.C = Eigen::MatrixXd::Constant(1, 1, kind.damping_rate);

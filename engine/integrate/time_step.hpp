@@ -15,8 +15,10 @@ namespace sandpile {
 // obeys ẍ = −(k/m_eff) x − γ ẋ.
 struct PairKind {
   // normal: a damped oscillator on the contact or spring axis; tangential: the sliding and
-  // rolling of two disks under viscous friction (translation and spin integrated together).
-  enum class Mode { normal, tangential };
+  // rolling of two disks under viscous friction (translation and spin integrated together);
+  // spin: one disk's spin braked by the viscous friction of all its contacts at once (the
+  // rotation integrator alone).
+  enum class Mode { normal, tangential, spin };
   std::string name;           // e.g. "corner–corner contact"
   double stiffness = 0;       // k, kg/s²
   double damping_rate = 0;    // γ, 1/s (already including any geometric factor)

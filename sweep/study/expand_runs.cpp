@@ -90,7 +90,7 @@ std::vector<RunPlan> expand_runs(const SweepPlan& plan, const DerivedRules& deri
         run.scene = parse_run(table, run.label, line, source);
       }
       run.params_json = canonical_json(table);
-      run.id = run_id(run.params_json);
+      run.id = run_id(run.params_json, model_version_of(run.scene.effects));
       const auto [it, fresh] = labels_by_id.emplace(run.id, run.label);
       if (!fresh)
         throw SceneError(source, line, "sweep",

@@ -3,6 +3,7 @@
 
 #include <fmt/format.h>
 
+#include "engine/effects/effect_list.hpp"
 #include "sweep/study/sha256.hpp"
 #include "sweep/study/study.hpp"
 
@@ -16,6 +17,12 @@ namespace sandpile::sweep {
 
 std::string_view model_version() {
   return SANDPILE_STRINGIFY(SANDPILE_MODEL_VERSION);
+}
+
+std::string model_version_of(unsigned effects) {
+  const std::string revised = revised_effects(effects);
+  std::string v(model_version());
+  return revised.empty() ? v : v + ' ' + revised;
 }
 
 std::string run_id(std::string_view params_json, std::string_view version) {

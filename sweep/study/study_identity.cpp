@@ -65,8 +65,8 @@ std::string first_run_change(const Study& current, const store::StoredStudy& sto
     // The same parameters under another id: only the model version enters besides them.
     return fmt::format(
         "run {} has the same parameters but was stored under another model version (run ids "
-        "include it; this build is model version {})",
-        member.position, model_version());
+        "include it; this build names it model version {})",
+        member.position, model_version_of(plan.scene.effects));
   }
   return {};
 }

@@ -95,5 +95,48 @@ TEST(TimeStep, ViscousFrictionOfRoundGrainsBoundsTheStepOfGearSix) {
   EXPECT_LE(run->dt(), gear6_4);
 }
 
+TEST(TimeStep, TheSpinOfADiskWithFourContactsWasUnstableAtThePairsStep) {
+  // The step the pair's slide-roll mode alone allowed (0.8 of its bound) is beyond the bound of
+  // a disk spinning against four contacts (2·4·γ_s): its friction overshoots every step.
+  const auto gear = IntegratorChoice::parse("gear6", 4);
+  const double pair_step =
+      0.8 * stability_bound(gear, PairKind{"t", 0, 3e4, 1, PairKind::Mode::tangential});
+  auto spin = [](int contacts) {
+    return PairKind{"spin", 0, 2 * contacts * 3e4, 1, PairKind::Mode::spin, true};
+  };
+  EXPECT_LT(amplification_radius(gear, spin(3), pair_step), 1.0);
+  EXPECT_GT(amplification_radius(gear, spin(4), pair_step), 1.0);
+  // The round-grain step now is stable for seven.
+  auto c = test::disk_scene(effect_gravity | effect_platform | effect_friction);
+  c.drop.grains = 5;
+  const double dt = make_runner(c)->dt();
+  EXPECT_LE(amplification_radius(gear, spin(7), dt), 1.0 + 1e-9);
+  EXPECT_LT(dt, pair_step / 2);
+}
+
+TEST(Rotation, SpinInAColumnSqueezedBetweenWallsDecaysAtTheDefaultStep) {
+  // Loaded disks in a packing, as a column of five disks that the side walls squeeze with 50 of
+  // their weights: each has four contacts. At the step the pair alone allowed (2.72e-6 s) the
+  // bottom disk's friction reverses every step and the Coulomb cap holds it in a two-step
+  // cycle at 5 mm/s of rim speed for ever, as the disks that kept large round piles from
+  // coming to rest (studies/paper/why/README.md); at the default step it stops.
+  auto c = test::disk_scene(effect_gravity | effect_friction | effect_walls);
+  const double r = 3e-3;
+  const double m = disk_mass(r, c.material.density);
+  const double sink = m * c.material.gravity / c.material.normal_stiffness;
+  const double squeeze = 50 * sink;
+  c.walls.width_m = 2 * (r - squeeze);
+  for (int k = 0; k < 5; ++k)
+    c.bodies.push_back(
+        test::disk_at(r - squeeze, r - sink + k * 2 * (r - sink), r, 0, 0, k == 0 ? 10.0 : 0.0));
+  auto run = make_runner(c);
+  test::run_for(*run, 0.05);
+  const auto& d = run->world().disks;
+  for (std::int32_t k = 0; k < d.size(); ++k) {
+    EXPECT_LT(std::abs(run->spins()->omega[k]) * r, 1e-7) << k;
+    EXPECT_LT(d.velocity.col(k).norm(), 1e-7) << k;
+  }
+}
+
 }  // namespace
 }  // namespace sandpile

@@ -117,6 +117,38 @@ TEST(RunIds, DependOnTheModelVersion) {
   EXPECT_NE(run_id(s.runs[0].params_json, "other-version"), s.runs[0].id);
 }
 
+TEST(RunIds, ARevisedEffectRenamesOnlyTheRunsOfScenesThatUseIt) {
+  // The friction mend (revision 2) renames round-grain runs; composite runs keep the ids of
+  // model version 9, so the stored composite piles stay this build's piles. The golden id is
+  // the medium Fig. 3 pile of seed 4 in studies/paper/why/integrator_1100.sqlite.
+  const auto composite = load(R"([study]
+name = "c"
+[scene]
+model = "composite"
+effects = ["gravity", "contact", "springs", "platform", "sleeping"]
+integrator = "verlet"
+steps_per_contact = 10
+[drop]
+grains = 1100
+[sweep]
+seeds = [4]
+)");
+  EXPECT_EQ(composite.runs.at(0).id, "ee61c022bc816daf510c388f3a301ea4");
+  EXPECT_EQ(composite.runs.at(0).id, run_id(composite.runs.at(0).params_json));
+  const auto round = load(R"([study]
+name = "r"
+[scene]
+model = "disk"
+effects = ["gravity", "contact", "friction", "platform"]
+[drop]
+grains = 20
+)");
+  const auto& run = round.runs.at(0);
+  EXPECT_EQ(model_version_of(run.scene.effects), std::string(model_version()) + " friction.2");
+  EXPECT_EQ(run.id, run_id(run.params_json, std::string(model_version()) + " friction.2"));
+  EXPECT_NE(run.id, run_id(run.params_json));
+}
+
 TEST(RunIds, ParamsAreTheFilesWordsOnlyPlusSeed) {
   const auto s = load(inline_study("p", "[sweep]\nseeds = [2]\n"));
   const auto& json = s.runs.at(0).params_json;
