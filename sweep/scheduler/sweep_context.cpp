@@ -8,6 +8,7 @@
 
 #include "sweep/scheduler/owner_id.hpp"
 #include "sweep/store/stored_study.hpp"
+#include "sweep/study/run_identity.hpp"
 #include "sweep/study/study_identity.hpp"
 
 namespace sandpile::scheduler {
@@ -54,6 +55,22 @@ SweepContext::Scope SweepContext::prepare() {
   if (const auto stored = store::read_stored_study(store_.db(), study_.name)) {
     if (const auto change = sweep::study_change(study_, *stored, options_.db.string())) {
       throw std::runtime_error(*change);
+    }
+    const auto renamed = sweep::renamed_runs(study_, *stored);
+    if (!renamed.empty()) {
+      std::vector<std::string> old_ids;
+      for (const auto& r : renamed) old_ids.push_back(r.stored_id);
+      store_.drop_members(study_.name, old_ids);
+      if (!options_.quiet) {
+        const auto& first = renamed.front();
+        fmt::print(stderr,
+                   "sandpile run: study '{}': {} run(s) have new ids, for the same parameters "
+                   "under model version {} (e.g. run {}: {} was {}); they run again, and the "
+                   "runs of the old ids stay in the file, listed by no study of this name\n",
+                   study_.name, renamed.size(),
+                   sweep::model_version_of(plans_.at(first.current_id)->scene.effects),
+                   first.position, first.current_id.substr(0, 12), first.stored_id.substr(0, 12));
+      }
     }
   }
   store_.register_study(study_.name, study_.text, specs);

@@ -83,6 +83,18 @@ void ResultStore::register_study(std::string_view name, std::string_view study_t
   transaction.commit();
 }
 
+void ResultStore::drop_members(std::string_view study, std::span<const std::string> run_ids) {
+  std::lock_guard lock(mutex_);
+  Transaction transaction(db_);
+  ReusedStatement drop = db_.reuse("DELETE FROM study_runs WHERE study = ?1 AND run_id = ?2");
+  for (const std::string& id : run_ids) {
+    drop->bind_all(study, id);
+    drop->run();
+    drop->reset();
+  }
+  transaction.commit();
+}
+
 std::optional<Claim> ResultStore::claim_next(std::string_view study, std::string_view owner,
                                              std::chrono::seconds lease, Clock::time_point now,
                                              Shard shard) {

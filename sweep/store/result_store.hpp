@@ -112,6 +112,10 @@ class ResultStore {
   void register_study(std::string_view name, std::string_view study_text,
                       std::span<const RunSpec> runs, Clock::time_point now = Clock::now());
 
+  // Removes these runs from the study's list (their rows stay): the study lists them under new
+  // ids (sweep/study/study_identity.hpp, renamed_runs).
+  void drop_members(std::string_view study, std::span<const std::string> run_ids);
+
   // The first pending run of the study (in the shard), or a running one whose lease expired
   // (its process died); nullopt when there is none. Two callers never get the same run.
   std::optional<Claim> claim_next(std::string_view study, std::string_view owner,

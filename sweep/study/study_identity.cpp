@@ -62,16 +62,24 @@ std::string first_run_change(const Study& current, const store::StoredStudy& sto
     if (plan.id == member.run_id) continue;
     const std::string params = parameter_difference(member.params_json, plan.params_json);
     if (!params.empty()) return fmt::format("run {}: {}", member.position, params);
-    // The same parameters under another id: only the model version enters besides them.
-    return fmt::format(
-        "run {} has the same parameters but was stored under another model version (run ids "
-        "include it; this build names it model version {})",
-        member.position, model_version_of(plan.scene.effects));
+    // The same parameters under another id: a renamed run (renamed_runs), not a change.
   }
   return {};
 }
 
 }  // namespace
+
+std::vector<RenamedRun> renamed_runs(const Study& current, const store::StoredStudy& stored) {
+  std::vector<RenamedRun> out;
+  for (const auto& member : stored.members) {
+    const auto position = static_cast<std::size_t>(member.position);
+    if (position >= current.runs.size()) continue;
+    const RunPlan& plan = current.runs[position];
+    if (plan.id != member.run_id && plan.params_json == member.params_json)
+      out.push_back({member.position, member.run_id, plan.id});
+  }
+  return out;
+}
 
 std::optional<std::string> study_change(const Study& current, const store::StoredStudy& stored,
                                         std::string_view database) {

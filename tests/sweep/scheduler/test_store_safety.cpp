@@ -83,6 +83,55 @@ TEST_F(StoreSafety, AnEditedStudyUnderAStoredNameIsRefusedSayingWhatChanged) {
   EXPECT_EQ(count(db, "SELECT count(*) FROM study_runs WHERE study = 'small5'"), 6);
 }
 
+TEST_F(StoreSafety, RunsRenamedByARevisedEffectRunAgainAndTheOthersStay) {
+  // A store from before the friction mend: the round-grain run was stored under the id of
+  // model version 9 alone. Its study is the same study; only that run runs again.
+  const auto mixed = write_file(dir / "mixed.toml", R"([study]
+name = "mixed"
+[scene]
+effects = ["gravity", "contact", "springs", "platform"]
+[drop]
+grains = 3
+height = 2e-3
+max_time = 0.05
+[sweep]
+mode = "list"
+seeds = [1]
+[[sweep.set]]
+"scene.model" = "composite"
+[[sweep.set]]
+"scene.model" = "disk"
+"scene.effects" = ["gravity", "contact", "friction", "platform"]
+)");
+  ASSERT_EQ(run(mixed).exit_code, 0);
+  const std::string round_id = rows(db, "SELECT id FROM runs WHERE model = 'disk'").at(0);
+  const auto composite_rows = rows(db,
+                                   "SELECT * FROM drops WHERE run_id IN (SELECT id FROM runs "
+                                   "WHERE model = 'composite') ORDER BY \"drop\"");
+  {
+    store::SqliteDb writer(db, store::OpenMode::read_write);
+    writer.exec("PRAGMA foreign_keys = OFF");
+    for (const char* table : {"drops", "results", "snapshots", "checkpoints", "study_runs"})
+      writer.exec(fmt::format("UPDATE {} SET run_id = 'old' WHERE run_id = '{}'", table, round_id));
+    writer.exec(fmt::format("UPDATE runs SET id = 'old' WHERE id = '{}'", round_id));
+  }
+  const ProcessResult again = run(mixed);
+  EXPECT_EQ(again.exit_code, 0) << again.output;
+  EXPECT_TRUE(has(again, "1 run(s) have new ids")) << again.output;
+  EXPECT_TRUE(has(again, "friction.2")) << again.output;
+  EXPECT_EQ(count(db, fmt::format("SELECT count(*) FROM runs WHERE id = '{}' AND status = 'done'",
+                                  round_id)),
+            1);
+  EXPECT_EQ(count(db, "SELECT count(*) FROM study_runs WHERE study = 'mixed'"), 2);
+  // The old run keeps its rows, listed by no study; the composite run was not run again.
+  EXPECT_EQ(count(db, "SELECT count(*) FROM drops WHERE run_id = 'old'"), 3);
+  EXPECT_EQ(count(db, "SELECT count(*) FROM study_runs WHERE run_id = 'old'"), 0);
+  EXPECT_EQ(rows(db,
+                 "SELECT * FROM drops WHERE run_id IN (SELECT id FROM runs WHERE model = "
+                 "'composite') ORDER BY \"drop\""),
+            composite_rows);
+}
+
 TEST_F(StoreSafety, ForgetListsWithoutYesAndRemovesAStudyWithAllItsRowsWithIt) {
   fill();
   const auto bytes = file_bytes(db);
