@@ -15,6 +15,7 @@ add_library(sandpile_reproduce STATIC
   shape_verdicts.cpp
   study_runner.cpp
   why_integrator.cpp
+  why_round.cpp
 )
 target_link_libraries(sandpile_reproduce
   PUBLIC sandpile_analysis_db sandpile_study sandpile_scheduler sandpile_store sandpile_render

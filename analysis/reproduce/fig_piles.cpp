@@ -362,8 +362,7 @@ FigureSection reproduce_fig3(const ReproduceContext& ctx, const std::vector<std:
       const Verdict flattens = difference ? exceeds_interval(difference->ci95, slope_resolution_deg)
                                           : Verdict::undetermined;
       TableRow flatten_row{
-          fmt::format("Φ, round grains with friction, N = {} and {}", small, first.grains),
-          "decreases as N grows",
+          row_name::round_flattens(small, static_cast<int>(first.grains)), "decreases as N grows",
           fmt::format("{} → {}; Φ({}) − Φ({}) = {}", value_pm(at_small.mean, small_error, 2, "°"),
                       value_pm(eq13.mean, large_error, 2, "°"), small, first.grains,
                       paired_text(difference)),

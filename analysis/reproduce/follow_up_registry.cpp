@@ -7,6 +7,7 @@
 
 #include "analysis/reproduce/row_names.hpp"
 #include "analysis/reproduce/why_integrator.hpp"
+#include "analysis/reproduce/why_round.hpp"
 
 namespace sandpile::reproduce {
 
@@ -14,6 +15,10 @@ std::vector<std::string> FollowUpStudy::explains(Variant variant) const {
   switch (id) {
     case FollowUpId::integrator_1100:
       return {row_name::composite_slope(pile_sizes(variant).composite_large)};
+    case FollowUpId::round_1800: {
+      const auto sizes = pile_sizes(variant);
+      return {row_name::round_flattens(sizes.round_small, sizes.round_large)};
+    }
   }
   return {};
 }
@@ -27,6 +32,12 @@ const std::vector<FollowUpStudy>& follow_up_studies() {
        "t_c/10 (the medium variant's composite piles) give the same Φ at N = 1100 within ±1°, "
        "pile by pile on the same seeds",
        {Variant::medium, Variant::full}},
+      {FollowUpId::round_1800,
+       "round_1800",
+       "Round grains at the paper's size, N = 1800",
+       "whether round grains with friction, at the step of friction revision 2, come to rest and "
+       "go on flattening up to the paper's N = 1800",
+       {Variant::medium}},
   };
   return table;
 }
@@ -55,6 +66,9 @@ std::vector<FollowUpSection> reproduce_follow_ups(const FollowUpContext& ctx) {
     switch (study.id) {
       case FollowUpId::integrator_1100:
         section = reproduce_why_integrator(ctx, study);
+        break;
+      case FollowUpId::round_1800:
+        section = reproduce_why_round(ctx, study);
         break;
     }
     section.explains = study.explains(ctx.variant);

@@ -15,7 +15,7 @@
 
 namespace sandpile::reproduce {
 
-enum class FollowUpId { integrator_1100 };
+enum class FollowUpId { integrator_1100, round_1800 };
 
 struct FollowUpStudy {
   FollowUpId id;

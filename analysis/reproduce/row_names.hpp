@@ -12,6 +12,9 @@ namespace sandpile::reproduce::row_name {
 inline std::string composite_slope(int grains) {
   return fmt::format("Φ, composite grains L/r = 4, N = {}", grains);
 }
+inline std::string round_flattens(int small, int large) {
+  return fmt::format("Φ, round grains with friction, N = {} and {}", small, large);
+}
 inline constexpr std::string_view shape_slope_both = "a in Φ = a·S + b, both branches";
 inline constexpr std::string_view line_fits_both =
     "Φ = a·S + b describes the points, both branches";
