@@ -1,13 +1,16 @@
 // Removal of grains that fell off the ends of a finite platform (SPEC 2.5): once a grain's
 // centre of mass is below the platform and beyond its ends it can never come back, so it
-// leaves the system and its mass is counted as lost. No force: the engine asks fallen() at
-// every neighbour rebuild (a falling grain moves, so rebuilds keep coming while it falls).
+// leaves the system and its mass is counted as lost. No force: at every neighbour rebuild (a
+// falling grain moves, so rebuilds keep coming while it falls) the fallen grains go, and the
+// drop's tally (GrainLoss) counts them.
 #pragma once
 
+#include <algorithm>
 #include <string_view>
 #include <vector>
 
 #include "engine/effects/effect.hpp"
+#include "engine/effects/grain_loss.hpp"
 #include "engine/state/world.hpp"
 
 namespace sandpile {
@@ -15,11 +18,34 @@ namespace sandpile {
 struct EdgeRemoval {
   static constexpr std::string_view name = "removal";
 
-  // platform.kind = "finite" is checked with the other parameters (scene_file.cpp).
   static constexpr std::string_view conflict(const EffectQuery& on, GrainModel) {
     return on.has("platform") ? ""
                               : "removal needs a finite platform: add \"platform\" and set "
                                 "platform.kind = \"finite\"";
+  }
+  // The other half of the rule above, which the effect set alone cannot tell.
+  template <class Config>
+  static ParamError check(const Config& c) {
+    if (c.platform.finite) return {};
+    return {"platform.kind", "\"finite\" when the removal effect is on"};
+  }
+
+  using State = GrainLoss;
+  template <class Stage>
+  static void begin_drop(State& loss, Stage&, std::int64_t, std::int32_t dropped_grain) {
+    loss.start(dropped_grain);
+  }
+  template <class Stage>
+  static bool after_rebuild(State& loss, Stage& st) {
+    const auto gone = fallen(st.world());
+    if (std::find(gone.begin(), gone.end(), true) == gone.end()) return false;
+    loss.count(st.world(), gone);
+    st.remove_grains(gone);
+    return true;
+  }
+  template <class Stage>
+  static void end_drop(const State& loss, Stage&, GrainLoss& tally) {
+    tally = loss;
   }
 
   // Flags the grains to remove.

@@ -20,6 +20,30 @@
 //   add_bond_energy(ctx, double&)     order, contacts first, then bonds)
 //   field_energy(world, material, reference_y)  potential energy in an external field, J
 //   add_pair_kinds(config, SceneMasses, kinds)   the kinds of pair it adds to the step choice
+//
+// Parameters (the effect reads and checks its own scene-file table):
+//   Params, table                     its parameters and the name of their table
+//   params(config)                    where they sit in the scene (SceneConfig)
+//   read(TableReader&, Params&)       reads and checks the table's keys
+//   check(config) -> ParamError       a rule between its parameters and the rest of the scene
+//
+// State and the hooks of a stateful effect (State is kept by the simulation, one per effect of
+// the scene, in list order: engine/scene/effect_states.hpp; a hook without State gets NoState):
+//   State, make_state(config, dt)     what it keeps between steps (default-made without
+//                                     make_state)
+//   setup(world, config)              once, before the scene's bodies are placed
+//   moving_disks(state), moving_grains(state)    the set the stages visit instead of all
+//                                     (at most one effect); contact_hook(state, world) then
+//                                     watches every contact of the force loops
+//   disks_added(state, stage)         grains were appended (a drop, the initial bodies)
+//   after_rebuild(state, stage) -> bool   after a neighbour rebuild; true if it changed the
+//                                     disks or bodies (the lists are then built again)
+//   grains_removed(state, stage, flags)   after stage.remove_grains(flags)
+//   after_step(state, stage)          at the end of every step
+//   begin_drop(state, stage, drop, grain), end_drop(state, stage, GrainLoss&)
+//   settle_refused(state, stage) -> bool  the drop may not end yet although all is at rest
+//   describe(state, archive)          its part of a checkpoint; restored(state, stage) after
+//   version                           static constexpr int, when its law changes results
 #pragma once
 
 #include <span>
@@ -46,6 +70,16 @@ class EffectQuery {
  private:
   unsigned mask_;
   std::span<const std::string_view> names_;
+};
+
+// The state of an effect that keeps none.
+struct NoState {};
+
+// A broken rule between an effect's parameters and the rest of the scene: the key to fix and
+// what it must be; no error when key is empty.
+struct ParamError {
+  std::string_view key, expected;
+  explicit operator bool() const { return !key.empty(); }
 };
 
 template <class E>

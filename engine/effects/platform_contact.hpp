@@ -4,9 +4,11 @@
 #pragma once
 
 #include <cmath>
+#include <limits>
 #include <string_view>
 #include <vector>
 
+#include "engine/effects/effect.hpp"
 #include "engine/effects/effect_context.hpp"
 #include "engine/effects/pair_laws.hpp"
 #include "engine/integrate/time_step.hpp"
@@ -17,6 +19,39 @@ namespace sandpile {
 
 struct PlatformContact {
   static constexpr std::string_view name = "platform";
+
+  using Params = PlatformParams;
+  static constexpr std::string_view table = "platform";
+  template <class Config>
+  static auto& params(Config& c) {
+    return c.platform;
+  }
+  template <class Table>
+  static void read(Table& t, Params& p) {
+    constexpr double inf = std::numeric_limits<double>::infinity();
+    auto set = [](auto v, auto& out) {
+      if (v) out = *v;
+    };
+    if (auto k = t.string("kind", {"infinite", "finite"})) p.finite = *k == "finite";
+    set(t.number("length", 0, inf, true), p.length_m);
+    set(t.number("radius", 0, inf, true), p.mean_radius_m);
+    set(t.number("spread", 0, 1, false, true), p.relative_spread);
+    set(t.number("half_width", 0, inf, true), p.initial_half_width_m);
+  }
+
+  // The platform's disks are part of the world: the neighbour search and the pictures see them.
+  template <class Config>
+  static void setup(World& w, const Config& c) {
+    w.platform.emplace(c.platform, 0.0, Rng(c.seed, RngStream::platform));
+  }
+  // An infinite platform grows under a spreading pile.
+  template <class Stage>
+  static bool after_rebuild(NoState&, Stage& st) {
+    const auto& d = st.world().disks;
+    if (d.size() == 0) return false;
+    const auto& x = d.position.row(0);
+    return st.world().platform->cover(x.minCoeff(), x.maxCoeff());
+  }
 
   template <class Ctx>
   static void add_forces(Ctx& ctx) {

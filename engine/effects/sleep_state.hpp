@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "engine/effects/contact_geometry.hpp"
-#include "engine/effects/sleeping.hpp"
+#include "engine/effects/sleep_params.hpp"
 #include "engine/integrate/integrator.hpp"
 #include "engine/neighbors/verlet_list.hpp"
 #include "engine/state/disk_range.hpp"
@@ -22,7 +22,6 @@ class SleepState {
   SleepState(const SleepParams& p, double gravity_m_s2) : params_(p), gravity_(gravity_m_s2) {}
 
   const SleepParams& params() const { return params_; }
-  const std::vector<std::uint8_t>& disk_asleep() const { return disk_asleep_; }
   const std::vector<std::int32_t>& awake_disks() const { return awake_disks_; }
   const std::vector<std::int32_t>& awake_grains() const { return awake_grains_; }
   // The awake set as the ranges the stages take.
@@ -73,7 +72,6 @@ class SleepState {
   bool wake_all(World& w, Spins* spins);
   // Until this simulated time (s) no grain falls asleep: the refresh_time after a refresh.
   void stay_awake_until(double t_s) { awake_until_ = t_s; }
-  double awake_until() const { return awake_until_; }
 
   // The engine's step and drop, in the order they call these.
   // Sleep checks run every this many steps (the drop's check interval).
@@ -142,8 +140,5 @@ class SleepState {
   // Not checkpointed: every drop ends by clearing it.
   double awake_until_ = -std::numeric_limits<double>::infinity();
 };
-
-// Stands in for SleepState in scenes without sleeping.
-struct NoSleep {};
 
 }  // namespace sandpile

@@ -2,6 +2,7 @@
 // the scene's pair laws (as LAMMPS fix wall/gran). Used by the benchmark box scene.
 #pragma once
 
+#include <limits>
 #include <string_view>
 #include <vector>
 
@@ -24,6 +25,18 @@ struct Walls {
 
   static constexpr std::string_view conflict(const EffectQuery& on, GrainModel) {
     return on.has("platform") ? "walls and platform cannot be combined" : "";
+  }
+
+  using Params = WallParams;
+  static constexpr std::string_view table = "walls";
+  template <class Config>
+  static auto& params(Config& c) {
+    return c.walls;
+  }
+  template <class Table>
+  static void read(Table& t, Params& p) {
+    if (auto w = t.number("width", 0, std::numeric_limits<double>::infinity(), true))
+      p.width_m = *w;
   }
 
   template <class Ctx>

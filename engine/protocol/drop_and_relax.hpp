@@ -1,7 +1,8 @@
 // Drop and relax (SPEC 4), one drop event: place a new grain above the heap at rest, integrate
-// until every disk has been slower than v_rest for the settle window (and, with sleeping, every
-// sleeper is held up), or until the time cap. Sim is a Simulation<S>, which lets this protocol
-// place grains and read its state.
+// until every disk has been slower than v_rest for the settle window (and no effect refuses
+// the end, as sleeping does while sleepers are not held up), or until the time cap. Sim is a
+// Simulation<S>; the protocol uses only its drop interface (place_grain, step, settle_refused,
+// end_drop) and what it shows of its state.
 #pragma once
 
 #include <algorithm>
@@ -9,9 +10,9 @@
 #include <cmath>
 #include <cstdint>
 
-#include "engine/effects/sleep_state.hpp"
 #include "engine/protocol/runner.hpp"
 #include "engine/scene/scene_config.hpp"
+#include "engine/state/disk_range.hpp"
 
 namespace sandpile {
 
@@ -20,25 +21,26 @@ struct DropAndRelax {
   static DropEvent run(Sim& s, const DropParams& dp) {
     const auto wall0 = std::chrono::steady_clock::now();
     DropEvent ev;
-    ev.drop = begin(s);
+    const auto grain = s.place_grain(heap_top(s.world()));
+    ev.drop = s.drops_done();
     const double budget = s.energy_budget();
     const auto check_steps = std::max<std::int64_t>(1, std::llround(dp.check_interval_s / s.dt()));
-    const double t0 = s.world_.time_s;
-    const auto steps0 = s.steps_;
+    const double t0 = s.world().time_s;
+    const auto steps0 = s.steps();
     double quiet_since = -1;
-    while (s.world_.time_s - t0 < dp.max_time_s) {
+    while (s.world().time_s - t0 < dp.max_time_s) {
       for (std::int64_t k = 0; k < check_steps; ++k) {
         s.step();
         ev.disk_steps += static_cast<double>(s.moving_disks().size());
       }
       s.check_energy(budget);
       const double fastest = max_speed(s);
-      if (s.watcher_)
-        s.watcher_({ev.drop, s.world_.time_s - t0, s.steps_ - steps0, fastest, false});
+      if (s.watcher())
+        s.watcher()({ev.drop, s.world().time_s - t0, s.steps() - steps0, fastest, false});
       if (fastest < dp.v_rest_m_s) {
-        if (quiet_since < 0) quiet_since = s.world_.time_s;
-        if (s.world_.time_s - quiet_since >= dp.settle_window_s) {
-          if (settle_refused(s)) {
+        if (quiet_since < 0) quiet_since = s.world().time_s;
+        if (s.world().time_s - quiet_since >= dp.settle_window_s) {
+          if (s.settle_refused()) {
             quiet_since = -1;
             continue;
           }
@@ -49,58 +51,39 @@ struct DropAndRelax {
         quiet_since = -1;
       }
     }
-    if constexpr (Sim::sleeping) s.sleep_.end_drop();
-    ev.settle_time_s = (ev.settled ? quiet_since : s.world_.time_s) - t0;
-    ev.steps = s.steps_ - steps0;
-    ev.grains_lost = s.loss_.grains;
-    ev.mass_lost_kg = s.loss_.mass_kg;
-    ev.new_grain = s.loss_.dropped_grain;
+    const auto loss = s.end_drop(grain);
+    ev.settle_time_s = (ev.settled ? quiet_since : s.world().time_s) - t0;
+    ev.steps = s.steps() - steps0;
+    ev.grains_lost = loss.grains;
+    ev.mass_lost_kg = loss.mass_kg;
+    ev.new_grain = loss.dropped_grain;
     ev.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
-    if (s.watcher_) s.watcher_({ev.drop, s.world_.time_s - t0, ev.steps, max_speed(s), true});
+    if (s.watcher()) s.watcher()({ev.drop, s.world().time_s - t0, ev.steps, max_speed(s), true});
     return ev;
   }
 
  private:
-  // Places the next grain above the heap; returns the drop's number.
-  template <class Sim>
-  static std::int64_t begin(Sim& s) {
-    const auto& d = s.world_.disks;
-    double top = s.world_.platform ? s.world_.platform->max_radius() : 0.0;
+  // The highest point of the heap and the platform, m: the new grain is released above it.
+  static double heap_top(const World& w) {
+    const auto& d = w.disks;
+    double top = w.platform ? w.platform->max_radius() : 0.0;
     if (d.size() > 0)
       top = std::max(top, (d.position.row(1).transpose().array() + d.radius).maxCoeff());
-    ++s.drops_;
-    s.loss_.start(s.placement_.place(s.world_, top));
-    s.add_spins(0, 0);
-    s.on_disks_changed();
-    if constexpr (Sim::sleeping) s.sleep_.begin_drop(s.drops_);
-    return s.drops_;
+    return top;
   }
 
-  // Sleeping disks are at rest by construction, so only the moving ones are looked at; a
-  // spin counts as the speed of the disk's rim.
+  // Resting (sleeping) disks are at rest by construction, so only the moving ones are looked
+  // at; a spin counts as the speed of the disk's rim.
   template <class Sim>
   static double max_speed(const Sim& s) {
-    const auto& d = s.world_.disks;
+    const auto& d = s.world().disks;
     double v2 = 0;
     for_each_disk(s.moving_disks(), [&](std::int32_t k) {
       v2 = std::max(v2, d.velocity.col(k).squaredNorm());
-      if constexpr (Sim::spinning) v2 = std::max(v2, std::pow(s.spins_.omega[k] * d.radius[k], 2));
+      if constexpr (Sim::spinning)
+        v2 = std::max(v2, std::pow(s.spin_state().omega[k] * d.radius[k], 2));
     });
     return std::sqrt(v2);
-  }
-
-  // True when the drop may not end although every disk is at rest: sleeping's end-of-drop
-  // wakes (the settle window then starts again).
-  template <class Sim>
-  static bool settle_refused(Sim& s) {
-    if constexpr (Sim::sleeping) {
-      const auto r =
-          s.sleep_.settle_check(s.world_, s.spin_ptr(), s.config_.material.normal_stiffness,
-                                Sim::Scene::template has<Walls>);
-      if (r == SleepState::Settle::woken) s.neighbors_.invalidate();
-      return r != SleepState::Settle::ok;
-    }
-    return false;
   }
 };
 

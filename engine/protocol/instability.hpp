@@ -43,4 +43,9 @@ class InstabilityError : public std::runtime_error {
   double time_s_;
 };
 
+[[noreturn]] inline void fail_non_finite(std::int64_t step, double time_s) {
+  throw InstabilityError(InstabilityKind::non_finite, step, time_s,
+                         "a disk position became NaN or infinite");
+}
+
 }  // namespace sandpile

@@ -11,11 +11,19 @@ std::string invalid_effect_reason(unsigned mask, GrainModel model) {
   return std::string(effect_conflict(mask, model));
 }
 
+void check_effect_params(const SceneConfig& c) {
+  ParamError err;
+  AllEffects::for_each([&]<class E>() {
+    if constexpr (requires { E::check(c); })
+      if (!err && effect_on<E>(c.effects)) err = E::check(c);
+  });
+  if (err) throw SceneError(c.source, 0, std::string(err.key), std::string(err.expected));
+}
+
 std::unique_ptr<Runner> make_runner(const SceneConfig& c) {
   if (auto why = invalid_effect_reason(c.effects, c.model); !why.empty())
     throw SceneError(c.source, 0, "scene.effects", why);
-  if (c.has(effect_removal) && !c.platform.finite)
-    throw SceneError(c.source, 0, "platform.kind", "\"finite\" when the removal effect is on");
+  check_effect_params(c);
   using namespace catalogue_detail;
   const unsigned mask = c.effects & (2 * half_masks - 1);
   const auto f = mask < half_masks ? awake_factory(mask) : sleeping_factory(mask);

@@ -10,5 +10,8 @@ namespace sandpile {
 
 // Empty when the set is possible for this model; otherwise why not.
 std::string invalid_effect_reason(unsigned mask, GrainModel model);
+// Throws SceneError for the first rule between an effect's parameters and the scene that the
+// scene breaks (the effects' check hooks, in list order).
+void check_effect_params(const SceneConfig& c);
 
 }  // namespace sandpile

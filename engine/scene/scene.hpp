@@ -31,6 +31,10 @@ struct Scene {
   static constexpr bool has = (std::is_same_v<E, Effects> || ...);
   static constexpr bool needs_rotation = (effect_needs_rotation<Effects>() || ...);
   static constexpr std::array<std::string_view, sizeof...(Effects)> names{Effects::name...};
+  // By scene-file name, for effects that ask about others without including them.
+  static constexpr bool has_named(std::string_view name) {
+    return ((Effects::name == name) || ...);
+  }
 
   // The pair laws, in list order (friction reads the normal force, so it comes after).
   using Laws = typename scene_detail::CollectLaws<PairLaws<>, Effects...>::type;

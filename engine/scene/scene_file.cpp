@@ -76,14 +76,6 @@ void read_grain(TableReader& t, SceneConfig& c) {
   set_if(t.number("clip_sigmas", 0, 10, true), c.grain.clip_sigmas);
 }
 
-void read_platform(TableReader& t, SceneConfig& c) {
-  if (auto k = t.string("kind", {"infinite", "finite"})) c.platform.finite = *k == "finite";
-  set_if(t.number("length", 0, inf, true), c.platform.length_m);
-  set_if(t.number("radius", 0, inf, true), c.platform.mean_radius_m);
-  set_if(t.number("spread", 0, 1, false, true), c.platform.relative_spread);
-  set_if(t.number("half_width", 0, inf, true), c.platform.initial_half_width_m);
-}
-
 void read_drop(TableReader& t, DropParams& d) {
   set_if(t.integer("grains", 0, 100'000'000), d.grains);
   set_if(t.number("height", 0, inf), d.height_m);
@@ -106,23 +98,6 @@ void read_measure(TableReader& t, MeasureParams& m) {
   set_if(t.number("avalanche_threshold", 0, inf, true), m.avalanche_threshold_m);
   if (m.flank_top_fraction + m.flank_toe_fraction >= 1)
     t.fail("flank_toe", "flank_top + flank_toe < 1, so that some flank is left to fit");
-}
-
-void read_sleep(TableReader& t, SleepParams& p) {
-  // 0 lets nothing sleep: the same scene integrated in full, the control of a sleeping study.
-  set_if(t.number("speed", 0, inf), p.sleep_speed_m_s);
-  set_if(t.number("time", 0, inf), p.sleep_time_s);
-  set_if(t.number("wake_speed", 0, inf, true), p.wake_speed_m_s);
-  set_if(t.number("leave_speed", 0, inf, true), p.leave_speed_m_s);
-  set_if(t.number("slide_speed", 0, inf, true), p.slide_speed_m_s);
-  set_if(t.number("wake_force", 0, inf), p.wake_force_factor);
-  // Below 1: a resting grain with nothing on it is pushed up by exactly its weight, so a
-  // fraction of 1 or more could wake it at every settle and the drop would never settle.
-  set_if(t.number("support", 0, 1, false, true), p.support_fraction);
-  // Below 1 too: a sleeper left with no contact at all is out of balance by its weight.
-  set_if(t.number("balance", 0, 1, false, true), p.balance_fraction);
-  set_if(t.integer("wake_all_every", 0, 100'000'000), p.wake_all_every);
-  set_if(t.number("refresh_time", 0, inf), p.refresh_time_s);
 }
 
 BodySpec read_body(TableReader& t) {
@@ -179,13 +154,16 @@ SceneConfig parse_scene(const toml::table& root, const std::string& source) {
   }
   section(top, "material", source, [&](TableReader& t) { read_material(t, c.material); });
   section(top, "grain", source, [&](TableReader& t) { read_grain(t, c); });
-  section(top, "platform", source, [&](TableReader& t) { read_platform(t, c); });
-  section(top, "walls", source,
-          [&](TableReader& t) { set_if(t.number("width", 0, inf, true), c.walls.width_m); });
+  // Each effect reads its own table, on or off: a study may set the keys of an effect that
+  // only some of its runs have.
+  AllEffects::for_each([&]<class E>() {
+    if constexpr (requires { E::table; })
+      section(top, std::string(E::table), source,
+              [&](TableReader& t) { E::read(t, E::params(c)); });
+  });
   section(top, "drop", source, [&](TableReader& t) { read_drop(t, c.drop); });
   section(top, "guard", source, [&](TableReader& t) { read_guard(t, c.guard); });
   section(top, "measure", source, [&](TableReader& t) { read_measure(t, c.measure); });
-  section(top, "sleep", source, [&](TableReader& t) { read_sleep(t, c.sleep); });
   section(top, "run", source, [&](TableReader& t) {
     if (auto u = t.number("until", 0, inf, true)) c.run_until_s = *u;
   });
@@ -201,8 +179,7 @@ SceneConfig parse_scene(const toml::table& root, const std::string& source) {
 
   if (auto why = invalid_effect_reason(c.effects, c.model); !why.empty())
     throw SceneError(source, static_cast<int>(scene->source().begin.line), "scene.effects", why);
-  if (c.has(effect_removal) && !c.platform.finite)
-    throw SceneError(source, 0, "platform.kind", "\"finite\" when the removal effect is on");
+  check_effect_params(c);
   if (c.drops() && !c.has(effect_platform))
     throw SceneError(source, 0, "scene.effects",
                      "\"platform\" for drop-and-relax ([drop] grains > 0)");

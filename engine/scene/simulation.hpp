@@ -1,26 +1,27 @@
 // Simulation<S>: the engine for one Scene<...> type. The step is a short list of named stages
-// (predict, neighbours, forces, correct); the forces are a fold over the scene's effects, and
-// every effect not in S is compiled out. What moves is the awake set with sleeping and every
-// disk otherwise (moving_disks()). Drop-and-relax is engine/protocol/drop_and_relax.hpp.
+// (predict, neighbours, forces, correct, the effects' after-step hooks); the forces are a fold
+// over the scene's effects, and every effect not in S is compiled out. Each effect keeps its
+// own state (effect_states.hpp) and reaches the running scene through its Stage; what moves is
+// the set an effect chooses (sleeping's awake set) or every disk. Drop-and-relax is
+// engine/protocol/drop_and_relax.hpp, through the drop interface below.
 #pragma once
 
-#include <fmt/format.h>
-
 #include <algorithm>
-#include <cmath>
-#include <limits>
-#include <string>
+#include <cstdint>
+#include <memory>
+#include <string_view>
+#include <vector>
 
-#include "engine/effects/sleep_state.hpp"
+#include "engine/effects/grain_loss.hpp"
 #include "engine/parallel/split_disk_contacts.hpp"
 #include "engine/parallel/worker_team.hpp"
 #include "engine/protocol/drop_and_relax.hpp"
 #include "engine/protocol/drop_placement.hpp"
 #include "engine/protocol/explicit_bodies.hpp"
-#include "engine/protocol/instability.hpp"
 #include "engine/protocol/runner.hpp"
 #include "engine/scene/effect_folds.hpp"
-#include "engine/scene/grain_loss.hpp"
+#include "engine/scene/effect_states.hpp"
+#include "engine/scene/energy_guard.hpp"
 #include "engine/scene/pair_kinds.hpp"
 #include "engine/scene/scene.hpp"
 #include "engine/scene/simulation_state.hpp"
@@ -31,31 +32,47 @@ namespace sandpile {
 template <class S>
 class Simulation final : public Runner {
   using Laws = typename S::Laws;
-  static constexpr bool spinning = Laws::needs_rotation;
-  static constexpr bool sleeping = S::template has<Sleeping>;
-  static constexpr bool with_platform = S::template has<PlatformContact>;
+  using MovingOwner = typename MovingSetOwner<S>::type;
+  static constexpr bool with_platform = S::has_named("platform");
   friend struct SimulationState;
-  friend struct DropAndRelax;
 
  public:
   using Scene = S;
+  static constexpr bool spinning = Laws::needs_rotation;
+
+  // What a hook may touch of the running scene (effect.hpp).
+  class Stage {
+   public:
+    explicit Stage(Simulation& s) : s_(s) {}
+    World& world() { return s_.world_; }
+    Spins* spins() { return s_.spin_ptr(); }
+    Integrator& integrator() { return s_.integrator_; }
+    VerletList& neighbors() { return s_.neighbors_; }
+    const SceneConfig& config() const { return s_.config_; }
+    std::int64_t step() const { return s_.steps_; }
+    static constexpr bool has(std::string_view effect) { return S::has_named(effect); }
+    // Removes the flagged grains from the world, the integrator and every effect's state.
+    void remove_grains(const std::vector<bool>& flags) { s_.remove_grains(flags); }
+
+   private:
+    Simulation& s_;
+  };
+
   explicit Simulation(const SceneConfig& config)
       : config_(config),
         integrator_(config.integrator, scene_dt(config)),
         neighbors_(config.skin_fraction * 2 * mean_radius(config)),
         placement_(config),
-        sleep_(make_sleep_state(config)) {
+        states_(config, integrator_.dt()) {
     guard_.max_fraction = config.guard.max_overlap_fraction;
-    if constexpr (with_platform)
-      world_.platform.emplace(config.platform, 0.0, Rng(config.seed, RngStream::platform));
+    S::for_each([&]<class E>() {
+      if constexpr (requires { E::setup(world_, config_); }) E::setup(world_, config_);
+    });
     for (const auto& b : config.bodies) {
       add_body(world_, b, config.material.density);
       add_spins(b.angle_rad, b.omega_rad_s);
     }
-    on_disks_changed();
-    if constexpr (sleeping)
-      sleep_.check_every(std::max<std::int64_t>(
-          1, std::llround(config_.drop.check_interval_s / integrator_.dt())));
+    disks_changed();
   }
 
   const SceneConfig& config() const override { return config_; }
@@ -87,14 +104,7 @@ class Simulation final : public Runner {
   }
   int threads() const override { return team_->size(); }
 
-  double kinetic_energy() const override {
-    const auto& d = world_.disks;
-    double e =
-        0.5 *
-        (d.mass.matrix().transpose() * d.velocity.colwise().squaredNorm().transpose()).value();
-    if constexpr (spinning) e += 0.5 * (spins_.omega.square() / spins_.inv_inertia).sum();
-    return e;
-  }
+  double kinetic_energy() const override { return sandpile::kinetic_energy(world_, spins_); }
   double potential_energy() override { return elastic_energy() + field_energy(0.0); }
 
   PileSnapshot snapshot() const override { return snapshot_of(world_, spins(), drops_); }
@@ -110,52 +120,63 @@ class Simulation final : public Runner {
     for_moving_slices([&](const auto& r) { integrator_.correct(world_.disks, spin_ptr(), r); });
     world_.time_s += dt();
     ++steps_;
-    if constexpr (sleeping)
-      sleep_.after_step(world_, spin_ptr(), integrator_, neighbors_, with_platform, steps_);
+    Stage st(*this);
+    after_step_hooks(states_, st);
   }
-  // Kinetic energy can never exceed what the scene started with plus all the potential
-  // energy it could release; far above that, the integration has blown up.
   double energy_budget() {
-    const auto& d = world_.disks;
-    const double floor_y =
-        d.size() > 0 ? d.position.row(1).minCoeff() - 10 * d.radius.maxCoeff() : 0.0;
-    return kinetic_energy() + field_energy(floor_y) + elastic_energy();
+    return kinetic_energy() + field_energy(budget_floor_y(world_)) + elastic_energy();
   }
   void check_energy(double budget) const {
-    const double e = kinetic_energy();
-    if (!std::isfinite(e)) fail_non_finite();
-    const double limit = config_.guard.energy_growth_factor * budget;
-    if (budget > 0 && e > limit)
-      throw InstabilityError(
-          InstabilityKind::energy_blow_up, steps_, world_.time_s,
-          fmt::format("kinetic energy {:.3g} J exceeds {:.3g} × the energy budget {:.3g} J", e,
-                      config_.guard.energy_growth_factor, budget));
+    sandpile::check_energy(kinetic_energy(), budget, config_.guard, steps_, world_.time_s);
+  }
+
+  // The drop interface (DropAndRelax): the grain placed above `top_m` starts drop n + 1 and
+  // is returned; settle_refused() asks the effects whether a drop at rest may end; end_drop()
+  // closes it and says what it lost.
+  std::int32_t place_grain(double top_m) {
+    ++drops_;
+    const auto grain = placement_.place(world_, top_m);
+    add_spins(0, 0);
+    disks_changed();
+    Stage st(*this);
+    begin_drop_hooks(states_, st, drops_, grain);
+    return grain;
+  }
+  bool settle_refused() {
+    Stage st(*this);
+    return settle_refused_hooks(states_, st);
+  }
+  GrainLoss end_drop(std::int32_t dropped_grain) {
+    GrainLoss tally{0, 0.0, dropped_grain};
+    Stage st(*this);
+    end_drop_hooks(states_, st, tally);
+    return tally;
+  }
+  const DropWatcher& watcher() const { return watcher_; }
+  template <class E>
+  const StateOf<E>& state_of() const {
+    return states_.template of<E>();
+  }
+  const typename Laws::SpinState& spin_state() const { return spins_; }
+  // What the stages visit: the set an effect chooses, or every disk (grain).
+  auto moving_disks() const {
+    if constexpr (std::is_void_v<MovingOwner>)
+      return AllDisks{world_.disks.size()};
+    else
+      return MovingOwner::moving_disks(states_.template of<MovingOwner>());
+  }
+  auto moving_grains() const {
+    if constexpr (std::is_void_v<MovingOwner>)
+      return AllGrains{world_.grain_count()};
+    else
+      return MovingOwner::moving_grains(states_.template of<MovingOwner>());
   }
 
  private:
   static double mean_radius(const SceneConfig& c) {
     return c.model == GrainModel::composite ? c.grain.size_m / c.grain.l_over_r : c.grain.size_m;
   }
-  static auto make_sleep_state(const SceneConfig& c) {
-    if constexpr (sleeping)
-      return SleepState(c.sleep, c.material.gravity);
-    else
-      return NoSleep{};
-  }
 
-  // What the stages visit: the awake set with sleeping, every disk (grain) otherwise.
-  auto moving_disks() const {
-    if constexpr (sleeping)
-      return sleep_.awake_disk_range();
-    else
-      return AllDisks{world_.disks.size()};
-  }
-  auto moving_grains() const {
-    if constexpr (sleeping)
-      return sleep_.awake_grain_range();
-    else
-      return AllGrains{world_.grain_count()};
-  }
   // Calls f with the moving disks, or with each thread's slice of them: the integrator treats
   // every disk on its own, so slices change nothing but who computes what.
   template <class F>
@@ -183,42 +204,31 @@ class Simulation final : public Runner {
         spins_.append(0.5 * d.mass[k] * d.radius[k] * d.radius[k], angle, omega);
     }
   }
-  void on_disks_changed() {
+  void disks_changed() {
     integrator_.resize(world_.disks.size(), spinning);
-    if constexpr (sleeping) sleep_.grow(world_);
+    Stage st(*this);
+    disks_added_hooks(states_, st);
     neighbors_.invalidate();
+  }
+  void remove_grains(const std::vector<bool>& flags) {
+    const auto kept = world_.remove_grains(flags);
+    integrator_.compact(kept);
+    if constexpr (spinning) spins_.compact(kept);
+    Stage st(*this);
+    grains_removed_hooks(states_, st, flags);
   }
 
   void update_neighbors() {
     const bool rebuilt = neighbors_.update(world_, with_platform, moving_disks(), team_.get());
-    if (!neighbors_.positions_finite()) fail_non_finite();
+    if (!neighbors_.positions_finite()) fail_non_finite(steps_, world_.time_s);
     if (!rebuilt) return;
-    bool changed = false;
-    if constexpr (S::template has<EdgeRemoval>) changed = remove_fallen_grains();
-    if constexpr (with_platform) {
-      if (world_.disks.size() > 0) {
-        const auto& x = world_.disks.position.row(0);
-        changed = world_.platform->cover(x.minCoeff(), x.maxCoeff()) || changed;
-      }
-    }
-    if (changed) {
+    Stage st(*this);
+    if (after_rebuild_hooks(states_, st)) {
       neighbors_.invalidate();
       neighbors_.update(world_, with_platform, moving_disks());
     }
   }
 
-  bool remove_fallen_grains() {
-    const auto fallen = EdgeRemoval::fallen(world_);
-    if (std::find(fallen.begin(), fallen.end(), true) == fallen.end()) return false;
-    loss_.count(world_, fallen);
-    const auto kept = world_.remove_grains(fallen);
-    integrator_.compact(kept);
-    if constexpr (spinning) spins_.compact(kept);
-    if constexpr (sleeping) sleep_.remove(fallen, world_);
-    return true;
-  }
-
-  // The forces are a fold over the scene's effects; sleeping watches every contact.
   void compute_forces() {
     auto hook = contact_hook();
     using Ctx = ForceContext<Laws, SceneConfig, decltype(moving_disks()), decltype(moving_grains()),
@@ -229,17 +239,12 @@ class Simulation final : public Runner {
     throw_if_tripped(guard_, steps_, world_.time_s);
   }
   auto contact_hook() {
-    if constexpr (sleeping)
-      return [this](std::int32_t i, std::int32_t j, const ContactGeometry& g, const PairForce& f) {
-        sleep_.on_contact(i, j, g, f, world_);
-      };
+    if constexpr (requires {
+                    MovingOwner::contact_hook(states_.template of<MovingOwner>(), world_);
+                  })
+      return MovingOwner::contact_hook(states_.template of<MovingOwner>(), world_);
     else
       return NoContactHook{};
-  }
-
-  [[noreturn]] void fail_non_finite() const {
-    throw InstabilityError(InstabilityKind::non_finite, steps_, world_.time_s,
-                           "a disk position became NaN or infinite");
   }
 
   // Energy stored in overlaps and stretched springs: grains spawned overlapping release it.
@@ -258,10 +263,9 @@ class Simulation final : public Runner {
   VerletList neighbors_;
   OverlapGuard guard_;
   DropPlacement placement_;
-  [[no_unique_address]] std::conditional_t<sleeping, SleepState, NoSleep> sleep_;
+  EffectStates<S> states_;
   std::int64_t steps_ = 0;
   std::int64_t drops_ = 0;
-  GrainLoss loss_;
   DropWatcher watcher_;  // a progress display, if any; called once per rest check
   std::unique_ptr<WorkerTeam> team_ = std::make_unique<WorkerTeam>(1);
   SplitContactScratch split_contacts_;

@@ -3,24 +3,33 @@
 // bit-identically on the same build. Also what the state costs in memory.
 #pragma once
 
+#include <fmt/format.h>
+
 #include <cstddef>
 #include <cstdint>
 #include <span>
 #include <stdexcept>
+#include <string_view>
 #include <type_traits>
 #include <vector>
 
+#include "engine/scene/effect_states.hpp"
 #include "engine/state/byte_codec.hpp"
 #include "engine/state/rng.hpp"
 
 namespace sandpile {
 
 struct SimulationState {
-  static constexpr std::uint32_t tag = 0x53504B31u;  // "SPK1"
+  // "SPK2": the state opens with the names of the scene's effects. "SPK1", the states written
+  // before them, gave only their number; such a state still restores where the number agrees.
+  static constexpr std::uint32_t tag = 0x53504B32u;
+  static constexpr std::uint32_t tag_counted = 0x53504B31u;
 
   template <class Sim>
   static std::vector<std::byte> save(const Sim& s) {
     ByteWriter out;
+    out.tag(tag);
+    out.vector(joined_names<Sim>());
     SaveArchive a(out);
     describe(s, a);
     return out.take();
@@ -29,9 +38,11 @@ struct SimulationState {
   template <class Sim>
   static void load(Sim& s, std::span<const std::byte> bytes) {
     ByteReader in(bytes);
+    check_effects<Sim>(in);
     LoadArchive a(in);
     describe(s, a);
-    if constexpr (Sim::sleeping) s.sleep_.restored(s.world_, s.spin_ptr());
+    typename Sim::Stage stage(s);
+    restored_hooks(s.states_, stage);
     if (!in.done()) throw std::runtime_error("checkpoint: trailing bytes");
     s.neighbors_.invalidate();
   }
@@ -59,9 +70,6 @@ struct SimulationState {
   template <class Sim, class Archive>
   static void describe(Sim& s, Archive& a) {
     using Plain = std::remove_const_t<Sim>;
-    a.tag(tag);
-    a.expect(static_cast<std::uint32_t>(Plain::Scene::names.size()),
-             "effects differ from the scene");
     a.object(s.world_);
     if constexpr (Plain::spinning) {
       a.eigen(s.spins_.angle);
@@ -75,10 +83,36 @@ struct SimulationState {
     rng(a, s.placement_.placement_rng());
     a.value(s.steps_);
     a.value(s.drops_);
-    if constexpr (Plain::sleeping) {
-      a.vector(s.sleep_.grain_asleep());
-      a.vector(s.sleep_.quiet_since());
+    describe_states(s.states_, a);
+  }
+
+  // "gravity,contact,springs": the effects of the scene, in list order.
+  template <class Sim>
+  static std::vector<char> joined_names() {
+    std::vector<char> out;
+    for (const auto name : Sim::Scene::names) {
+      if (!out.empty()) out.push_back(',');
+      out.insert(out.end(), name.begin(), name.end());
     }
+    return out;
+  }
+  template <class Sim>
+  static void check_effects(ByteReader& in) {
+    const auto t = in.value<std::uint32_t>();
+    if (t == tag_counted) {
+      if (in.value<std::uint32_t>() != Sim::Scene::names.size())
+        throw std::runtime_error("checkpoint: effects differ from the scene");
+      return;
+    }
+    if (t != tag) throw std::runtime_error("checkpoint: not a state of this engine");
+    const auto saved = in.vector<char>();
+    const auto ours = joined_names<Sim>();
+    if (saved != ours)
+      throw std::runtime_error(fmt::format(
+          "checkpoint: saved by a scene with the effects [{}]; this scene has [{}], so it "
+          "cannot continue that state",
+          std::string_view(saved.data(), saved.size()),
+          std::string_view(ours.data(), ours.size())));
   }
 
   template <class R, class Archive>

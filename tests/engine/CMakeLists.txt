@@ -5,6 +5,7 @@ sandpile_add_test(test_engine
   SOURCES
     effects/test_collision.cpp
     effects/test_effect_list.cpp
+    effects/test_new_effects.cpp
     effects/test_sleeping.cpp
     effects/test_wake_rules.cpp
     effects/test_waking.cpp

@@ -1,4 +1,4 @@
-// What a drop event loses at the ends of a finite platform (EdgeRemoval): grains, mass, and
+// What a drop event loses at the ends of a finite platform (EdgeRemoval's state): grains, mass, and
 // where the dropped grain went when grains before it were removed.
 #pragma once
 
