@@ -9,15 +9,16 @@ add_library(sandpile_engine STATIC
   state/snapshot_of.cpp
   neighbors/verlet_list.cpp
   parallel/worker_team.cpp
-  parallel/pair_adjacency.cpp
+  neighbors/pair_adjacency.cpp
   effects/sleep_state.cpp
   integrate/integrator.cpp
   integrate/time_step.cpp
   integrate/step_choice.cpp
   scene/pair_kinds.cpp
-  scene/catalogue.cpp
-  scene/catalogue_awake.cpp
-  scene/catalogue_sleeping.cpp
+  scene/effect_rules.cpp
+  protocol/catalogue.cpp
+  protocol/catalogue_awake.cpp
+  protocol/catalogue_sleeping.cpp
   scene/table_reader.cpp
   scene/scene_file.cpp
   protocol/drop_placement.cpp
@@ -34,7 +35,7 @@ add_library(sandpile_engine STATIC
 )
 # The three heaviest sources (the kernels of every effect set, and Eigen's eigensolver) stay
 # out of unity batches, so that they compile side by side rather than one after another.
-set_source_files_properties(scene/catalogue_awake.cpp scene/catalogue_sleeping.cpp
+set_source_files_properties(protocol/catalogue_awake.cpp protocol/catalogue_sleeping.cpp
                             integrate/time_step.cpp PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
 target_include_directories(sandpile_engine PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(sandpile_engine PUBLIC Eigen3::Eigen GSL::gsl fmt::fmt tomlplusplus::tomlplusplus Threads::Threads

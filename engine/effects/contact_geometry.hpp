@@ -20,8 +20,9 @@ struct PairForce {
   double tangential = 0;  // F_S, N, along t = ẑ × n
 };
 
-inline Eigen::Vector2d tangent_of(const Eigen::Vector2d& n) {
-  return {-n.y(), n.x()};
+// ½ Y ξ², J: the elastic energy of one contact of overlap ξ (none apart), whatever it touches.
+inline double contact_energy(double normal_stiffness, double overlap_m) {
+  return overlap_m > 0 ? 0.5 * normal_stiffness * overlap_m * overlap_m : 0.0;
 }
 
 }  // namespace sandpile

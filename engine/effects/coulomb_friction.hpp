@@ -11,7 +11,7 @@
 
 #include "engine/effects/contact_geometry.hpp"
 #include "engine/effects/effect_context.hpp"
-#include "engine/integrate/time_step.hpp"
+#include "engine/integrate/pair_kind.hpp"
 #include "engine/state/material.hpp"
 
 namespace sandpile {

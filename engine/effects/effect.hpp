@@ -28,7 +28,7 @@
 //   check(config) -> ParamError       a rule between its parameters and the rest of the scene
 //
 // State and the hooks of a stateful effect (State is kept by the simulation, one per effect of
-// the scene, in list order: engine/scene/effect_states.hpp; a hook without State gets NoState):
+// the scene, in list order: engine/protocol/effect_states.hpp; a hook without State gets NoState):
 //   State, make_state(config, dt)     what it keeps between steps (default-made without
 //                                     make_state)
 //   setup(world, config)              once, before the scene's bodies are placed

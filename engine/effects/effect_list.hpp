@@ -1,6 +1,6 @@
 // The one list of effects. Everything else about the set of effects is generated from it: the
 // names scene files may use, the bit of each effect in a scene's mask, the validity rules, the
-// catalogue of compiled scenes (engine/scene/catalogue_types.hpp), the pair kinds of the step
+// catalogue of compiled scenes (engine/protocol/catalogue_types.hpp), the pair kinds of the step
 // choice and the order of the force and energy folds. Adding an effect is its file plus one
 // line here (effect.hpp lists the hooks it may declare).
 //

@@ -9,7 +9,7 @@
 
 #include "engine/effects/effect.hpp"
 #include "engine/effects/effect_context.hpp"
-#include "engine/integrate/time_step.hpp"
+#include "engine/integrate/pair_kind.hpp"
 #include "engine/parallel/worker_team.hpp"
 #include "engine/state/disk_range.hpp"
 #include "engine/state/lanes.hpp"
@@ -62,6 +62,15 @@ struct GrainSprings {
                          WorkerTeam& team) {
     team.run(grains.list->size(),
              [&](std::size_t b, std::size_t e, int) { add_grains(w, mat, *grains.list, b, e); });
+  }
+
+  // Eq. 5: the spring's force along the axis n from its second disk to its first, N; α (C − d)
+  // pushes apart a compressed spring, the damping acts on the rate of change of d.
+  [[gnu::always_inline]] static double spring_force(const Material& mat, double rest_length_m,
+                                                    double effective_mass_kg, double distance_m,
+                                                    double rate_m_s) {
+    return mat.spring_stiffness * (rest_length_m - distance_m) -
+           mat.spring_damping * effective_mass_kg * rate_m_s;
   }
 
   // ½ α (C − d)² per spring.
@@ -144,8 +153,7 @@ struct GrainSprings {
       if (!(dist > 0)) return;  // coincident disks of one grain: no axis, no force
       const Lanes2 n = dx / dist;
       const double rate = dot(Lanes2::load(v + 2 * a) - Lanes2::load(v + 2 * b), n);
-      const double f = mat.spring_stiffness * (s.rest_length[k] - dist) -
-                       mat.spring_damping * s.effective_mass[k] * rate;
+      const double f = spring_force(mat, s.rest_length[k], s.effective_mass[k], dist, rate);
       fa = fa + f * n;
       fb = fb - f * n;
     };
@@ -174,8 +182,7 @@ struct GrainSprings {
       if (!(dist > 0)) continue;  // coincident disks of one grain: no axis, no force
       const Lanes2 n = dx / dist;
       const double rate = dot(Lanes2::load(v + i) - Lanes2::load(v + j), n);
-      const double f = mat.spring_stiffness * (s.rest_length[k] - dist) -
-                       mat.spring_damping * s.effective_mass[k] * rate;
+      const double f = spring_force(mat, s.rest_length[k], s.effective_mass[k], dist, rate);
       (Lanes2::load(force + i) + f * n).store(force + i);
       (Lanes2::load(force + j) - f * n).store(force + j);
     }

@@ -10,9 +10,9 @@
 #include "engine/effects/contact_geometry.hpp"
 #include "engine/effects/disk_contact.hpp"
 #include "engine/effects/effect_context.hpp"
-#include "engine/integrate/time_step.hpp"
+#include "engine/effects/split_disk_contacts.hpp"
+#include "engine/integrate/pair_kind.hpp"
 #include "engine/neighbors/overlapping_pairs.hpp"
-#include "engine/parallel/split_disk_contacts.hpp"
 #include "engine/state/material.hpp"
 
 namespace sandpile {
@@ -43,10 +43,10 @@ struct NormalContact {
   // ½ Y ξ² per overlapping disk pair.
   template <class Ctx>
   static void add_contact_energy(const Ctx& ctx, double& e) {
-    const double half_y = 0.5 * ctx.config.material.normal_stiffness;
+    const double y = ctx.config.material.normal_stiffness;
     for_each_disk_overlap(ctx.world, ctx.neighbors,
                           [&](std::int32_t, std::int32_t, const Eigen::Vector2d&, double,
-                              double xi) { e += xi > 0 ? half_y * xi * xi : 0.0; });
+                              double xi) { e += contact_energy(y, xi); });
   }
 
   template <class Config>

@@ -15,6 +15,20 @@ namespace sandpile {
 // Stands in for the spin arrays in scenes without rotation; never read.
 struct NoSpins {};
 
+// The spins of a scene, or null for a scene without rotation.
+inline Spins* spins_or_null(Spins& s) {
+  return &s;
+}
+inline const Spins* spins_or_null(const Spins& s) {
+  return &s;
+}
+inline Spins* spins_or_null(NoSpins&) {
+  return nullptr;
+}
+inline const Spins* spins_or_null(const NoSpins&) {
+  return nullptr;
+}
+
 template <class... Laws>
 struct PairLaws {
   static constexpr bool needs_rotation = (effect_needs_rotation<Laws>() || ...);

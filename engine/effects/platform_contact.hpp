@@ -11,7 +11,7 @@
 #include "engine/effects/effect.hpp"
 #include "engine/effects/effect_context.hpp"
 #include "engine/effects/pair_laws.hpp"
-#include "engine/integrate/time_step.hpp"
+#include "engine/integrate/pair_kind.hpp"
 #include "engine/neighbors/overlapping_pairs.hpp"
 #include "engine/neighbors/verlet_list.hpp"
 
@@ -83,10 +83,10 @@ struct PlatformContact {
   // ½ Y ξ² per overlap with a platform disk.
   template <class Ctx>
   static void add_contact_energy(const Ctx& ctx, double& e) {
-    const double half_y = 0.5 * ctx.config.material.normal_stiffness;
+    const double y = ctx.config.material.normal_stiffness;
     for_each_platform_overlap(ctx.world, ctx.neighbors,
                               [&](std::int32_t, const Eigen::Vector2d&, double, double xi) {
-                                e += xi > 0 ? half_y * xi * xi : 0.0;
+                                e += contact_energy(y, xi);
                               });
   }
 

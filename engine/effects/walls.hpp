@@ -8,9 +8,9 @@
 
 #include "engine/effects/effect.hpp"
 #include "engine/effects/effect_context.hpp"
+#include "engine/effects/guarded_slices.hpp"
 #include "engine/effects/pair_laws.hpp"
-#include "engine/integrate/time_step.hpp"
-#include "engine/parallel/guarded_slices.hpp"
+#include "engine/integrate/pair_kind.hpp"
 #include "engine/state/disk_range.hpp"
 #include "engine/state/world.hpp"
 
@@ -72,9 +72,9 @@ struct Walls {
   template <class Ctx>
   static void add_contact_energy(const Ctx& ctx, double& e) {
     const auto& d = ctx.world.disks;
-    const double half_y = 0.5 * ctx.config.material.normal_stiffness;
+    const double y = ctx.config.material.normal_stiffness;
     const double width = ctx.config.walls.width_m;
-    auto overlap_energy = [&](double xi) { return xi > 0 ? half_y * xi * xi : 0.0; };
+    auto overlap_energy = [&](double xi) { return contact_energy(y, xi); };
     for (std::int32_t i = 0; i < d.size(); ++i) {
       const double r = d.radius[i], x = d.position(0, i), y = d.position(1, i);
       e += overlap_energy(r - y) + overlap_energy(r - x) + overlap_energy(x - (width - r));

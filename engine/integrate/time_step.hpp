@@ -8,27 +8,9 @@
 #include <vector>
 
 #include "engine/integrate/integrator.hpp"
+#include "engine/integrate/pair_kind.hpp"
 
 namespace sandpile {
-
-// One kind of interaction: force −k x − γ m_eff ẋ on the relative coordinate, so the pair
-// obeys ẍ = −(k/m_eff) x − γ ẋ.
-struct PairKind {
-  // normal: a damped oscillator on the contact or spring axis; tangential: the sliding and
-  // rolling of two disks under viscous friction (translation and spin integrated together).
-  enum class Mode { normal, tangential };
-  std::string name;           // e.g. "corner–corner contact"
-  double stiffness = 0;       // k, kg/s²
-  double damping_rate = 0;    // γ, 1/s (already including any geometric factor)
-  double effective_mass = 1;  // m_eff, kg
-  Mode mode = Mode::normal;
-  // A mode of several bonds on one disk rather than a pair: it bounds the step's stability
-  // but has no contact time of its own.
-  bool stability_only = false;
-
-  double omega0() const;        // sqrt(k/m_eff), rad/s
-  double contact_time() const;  // π/ω_d; overdamped: π over the fastest relaxation rate
-};
 
 struct TimeStep {
   double dt_s = 0;

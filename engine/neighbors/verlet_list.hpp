@@ -67,7 +67,7 @@ class VerletList {
   const PlatformPairList& platform_pairs() const { return platform_pairs_; }
   std::int64_t rebuilds() const { return rebuilds_; }
   // Changes whenever the disk pairs may have changed (a build, a sleep, a wake): what a copy
-  // of their layout (engine/parallel/pair_adjacency.hpp) checks before it is reused.
+  // of their layout (engine/neighbors/pair_adjacency.hpp) checks before it is reused.
   std::uint64_t pairs_version() const { return pairs_version_; }
   double skin() const { return skin_; }
   // False when the last update() met a NaN or infinite position.

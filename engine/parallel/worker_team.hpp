@@ -21,6 +21,8 @@
 #include <thread>
 #include <vector>
 
+#include "engine/state/disk_range.hpp"
+
 namespace sandpile {
 
 class WorkerTeam {
@@ -82,5 +84,15 @@ class WorkerTeam {
   std::atomic<int> pending_{0};  // slices not yet finished
   std::atomic<bool> stop_{false};
 };
+
+// Calls f with the range, or with each thread's slice of it (a DiskInterval or ListedSlice).
+template <class Range, class F>
+void for_slices(WorkerTeam& team, const Range& range, F&& f) {
+  if (!team.shares(range.size())) {
+    f(range);
+    return;
+  }
+  team.run(range.size(), [&](std::size_t b, std::size_t e, int) { f(slice_of(range, b, e)); });
+}
 
 }  // namespace sandpile

@@ -81,7 +81,7 @@ struct DropAndRelax {
     for_each_disk(s.moving_disks(), [&](std::int32_t k) {
       v2 = std::max(v2, d.velocity.col(k).squaredNorm());
       if constexpr (Sim::spinning)
-        v2 = std::max(v2, std::pow(s.spin_state().omega[k] * d.radius[k], 2));
+        v2 = std::max(v2, std::pow(s.spins()->omega[k] * d.radius[k], 2));
     });
     return std::sqrt(v2);
   }

@@ -66,7 +66,7 @@ std::vector<PairKind> pair_kinds(const SceneConfig& c) {
   return kinds;
 }
 
-double scene_dt(const SceneConfig& c) {
+StepChoice scene_step(const SceneConfig& c) {
   const auto kinds = pair_kinds(c);
   if (kinds.empty())
     throw SceneError(c.source, 0, "", "the scene has no bodies and drops no grains");
@@ -75,6 +75,10 @@ double scene_dt(const SceneConfig& c) {
   } catch (const std::invalid_argument& e) {
     throw SceneError(c.source, 0, "scene.dt", e.what());
   }
+}
+
+double scene_dt(const SceneConfig& c) {
+  return scene_step(c).dt_s;
 }
 
 }  // namespace sandpile

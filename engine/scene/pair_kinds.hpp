@@ -5,6 +5,7 @@
 
 #include <vector>
 
+#include "engine/integrate/step_choice.hpp"
 #include "engine/integrate/time_step.hpp"
 #include "engine/scene/scene_config.hpp"
 
@@ -14,7 +15,8 @@ std::vector<PairKind> pair_kinds(const SceneConfig& config);
 
 // The step of the scene (engine/integrate/step_choice.hpp); throws SceneError for a scene with
 // nothing in it or a user step above the stability bound.
-double scene_dt(const SceneConfig& config);
+StepChoice scene_step(const SceneConfig& config);
+double scene_dt(const SceneConfig& config);  // scene_step(config).dt_s
 
 // Smallest and largest size the clipped Gaussian can draw (L or r, m).
 double min_size(const GrainParams& g);

@@ -81,6 +81,10 @@ struct SceneConfig {
 
   bool has(unsigned bit) const { return (effects & bit) != 0; }
   bool drops() const { return drop.grains > 0; }
+  // m: L / (L/r) for composite grains, r̄ for disks (the Verlet skin is a fraction of it).
+  double mean_disk_radius_m() const {
+    return model == GrainModel::composite ? grain.size_m / grain.l_over_r : grain.size_m;
+  }
   // The grain size a physicist quotes: L for composite grains, the diameter for disks.
   double mean_grain_size_m() const {
     return model == GrainModel::composite ? grain.size_m : 2 * grain.size_m;

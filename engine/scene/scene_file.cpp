@@ -4,7 +4,7 @@
 
 #include <limits>
 
-#include "engine/scene/catalogue.hpp"
+#include "engine/scene/effect_rules.hpp"
 #include "engine/scene/table_reader.hpp"
 
 namespace sandpile {

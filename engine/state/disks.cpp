@@ -64,6 +64,11 @@ void Spins::append(double inertia, double angle0, double omega0) {
   append_value(inv_inertia, 1.0 / inertia);
 }
 
+void Spins::append_new_disks(const Disks& d, double angle0, double omega0) {
+  for (auto k = static_cast<std::int32_t>(omega.size()); k < d.size(); ++k)
+    append(0.5 * d.mass[k] * d.radius[k] * d.radius[k], angle0, omega0);
+}
+
 void Spins::compact(const std::vector<std::int32_t>& kept) {
   gather(angle, kept);
   gather(omega, kept);

@@ -35,6 +35,8 @@ struct Spins {
   Eigen::ArrayXd inv_inertia;  // 1/(kg·m²); I = m r²/2 for a disk
 
   void append(double inertia, double angle0 = 0, double omega0 = 0);
+  // Spins of the disks appended to d since the last call, I = m r²/2.
+  void append_new_disks(const Disks& d, double angle0, double omega0);
   void compact(const std::vector<std::int32_t>& kept);
 };
 

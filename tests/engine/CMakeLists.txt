@@ -16,6 +16,7 @@ sandpile_add_test(test_engine
     measure/test_measure.cpp
     measure/test_probe_measures.cpp
     measure/test_slope_lines.cpp
+    neighbors/test_verlet_list.cpp
     parallel/test_split_contacts.cpp
     parallel/test_threads_same_bits.cpp
     parallel/test_worker_team.cpp

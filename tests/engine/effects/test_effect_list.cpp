@@ -7,7 +7,7 @@
 #include <string>
 
 #include "engine/effects/effect_list.hpp"
-#include "engine/scene/catalogue.hpp"
+#include "engine/scene/effect_rules.hpp"
 #include "engine/scene/pair_kinds.hpp"
 #include "engine/scene/scene.hpp"
 #include "tests/engine/scene_fixtures.hpp"

@@ -11,7 +11,7 @@
 
 #include "engine/effects/gravity.hpp"
 #include "engine/effects/normal_contact.hpp"
-#include "engine/scene/simulation.hpp"
+#include "engine/protocol/simulation.hpp"
 #include "tests/engine/scene_fixtures.hpp"
 
 namespace sandpile {

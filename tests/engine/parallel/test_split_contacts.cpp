@@ -1,4 +1,4 @@
-// The two-pass disk contacts of a team (engine/parallel/split_disk_contacts.hpp) against the
+// The two-pass disk contacts of a team (engine/effects/split_disk_contacts.hpp) against the
 // serial loop on the same state: the same forces, torques, hook calls in the same order and the
 // same first overlap trip, bit for bit, with and without rotation.
 #include <gtest/gtest.h>
@@ -10,7 +10,7 @@
 
 #include "engine/effects/coulomb_friction.hpp"
 #include "engine/effects/normal_contact.hpp"
-#include "engine/parallel/split_disk_contacts.hpp"
+#include "engine/effects/split_disk_contacts.hpp"
 #include "engine/state/rng.hpp"
 
 namespace sandpile {

@@ -12,10 +12,12 @@
 #include <utility>
 #include <vector>
 
+#include "engine/effects/disk_contact.hpp"
 #include "engine/effects/effect.hpp"
 #include "engine/effects/grain_loss.hpp"
 #include "engine/scene/scene.hpp"
 #include "engine/state/disk_range.hpp"
+#include "engine/state/world.hpp"
 
 namespace sandpile {
 
@@ -101,28 +103,63 @@ struct MovingSetOwner<Scene<E, Es...>> {
   , E, typename MovingSetOwner<Scene<Es...>>::type > ;
 };
 
+// Once, before the scene's bodies are placed.
+template <class S, class Config>
+void setup_hooks(World& w, const Config& c) {
+  S::for_each([&]<class E>() {
+    if constexpr (requires { E::setup(w, c); }) E::setup(w, c);
+  });
+}
+
+// What the stages visit: the set an effect chooses (moving_disks, moving_grains), or every
+// disk and grain; and the hook that effect sets on every contact, or none.
+template <class S>
+auto moving_disks_of(const EffectStates<S>& states, const World& w) {
+  using Owner = typename MovingSetOwner<S>::type;
+  if constexpr (std::is_void_v<Owner>)
+    return AllDisks{w.disks.size()};
+  else
+    return Owner::moving_disks(states.template of<Owner>());
+}
+template <class S>
+auto moving_grains_of(const EffectStates<S>& states, const World& w) {
+  using Owner = typename MovingSetOwner<S>::type;
+  if constexpr (std::is_void_v<Owner>)
+    return AllGrains{w.grain_count()};
+  else
+    return Owner::moving_grains(states.template of<Owner>());
+}
+template <class S>
+auto contact_hook_of(EffectStates<S>& states, const World& w) {
+  using Owner = typename MovingSetOwner<S>::type;
+  if constexpr (requires { Owner::contact_hook(states.template of<Owner>(), w); })
+    return Owner::contact_hook(states.template of<Owner>(), w);
+  else
+    return NoContactHook{};
+}
+
 // The hooks, each over the effects that declare it, in list order.
 template <class S, class Stage>
-void disks_added_hooks(EffectStates<S>& states, Stage& stage) {
+void disks_added_hooks(EffectStates<S>& states, Stage&& stage) {
   states.each([&]<class E>(auto& state) {
     if constexpr (requires { E::disks_added(state, stage); }) E::disks_added(state, stage);
   });
 }
 template <class S, class Stage>
-void grains_removed_hooks(EffectStates<S>& states, Stage& stage, const std::vector<bool>& flags) {
+void grains_removed_hooks(EffectStates<S>& states, Stage&& stage, const std::vector<bool>& flags) {
   states.each([&]<class E>(auto& state) {
     if constexpr (requires { E::grains_removed(state, stage, flags); })
       E::grains_removed(state, stage, flags);
   });
 }
 template <class S, class Stage>
-void after_step_hooks(EffectStates<S>& states, Stage& stage) {
+void after_step_hooks(EffectStates<S>& states, Stage&& stage) {
   states.each([&]<class E>(auto& state) {
     if constexpr (requires { E::after_step(state, stage); }) E::after_step(state, stage);
   });
 }
 template <class S, class Stage>
-void begin_drop_hooks(EffectStates<S>& states, Stage& stage, std::int64_t drop,
+void begin_drop_hooks(EffectStates<S>& states, Stage&& stage, std::int64_t drop,
                       std::int32_t grain) {
   states.each([&]<class E>(auto& state) {
     if constexpr (requires { E::begin_drop(state, stage, drop, grain); })
@@ -130,13 +167,13 @@ void begin_drop_hooks(EffectStates<S>& states, Stage& stage, std::int64_t drop,
   });
 }
 template <class S, class Stage>
-void end_drop_hooks(EffectStates<S>& states, Stage& stage, GrainLoss& tally) {
+void end_drop_hooks(EffectStates<S>& states, Stage&& stage, GrainLoss& tally) {
   states.each([&]<class E>(auto& state) {
     if constexpr (requires { E::end_drop(state, stage, tally); }) E::end_drop(state, stage, tally);
   });
 }
 template <class S, class Stage>
-void restored_hooks(EffectStates<S>& states, Stage& stage) {
+void restored_hooks(EffectStates<S>& states, Stage&& stage) {
   states.each([&]<class E>(auto& state) {
     if constexpr (requires { E::restored(state, stage); }) E::restored(state, stage);
   });
@@ -144,7 +181,7 @@ void restored_hooks(EffectStates<S>& states, Stage& stage) {
 
 // True if any effect changed the disks or bodies; every declared hook runs.
 template <class S, class Stage>
-bool after_rebuild_hooks(EffectStates<S>& states, Stage& stage) {
+bool after_rebuild_hooks(EffectStates<S>& states, Stage&& stage) {
   bool changed = false;
   states.each([&]<class E>(auto& state) {
     if constexpr (requires { E::after_rebuild(state, stage); })
@@ -155,7 +192,7 @@ bool after_rebuild_hooks(EffectStates<S>& states, Stage& stage) {
 
 // True if an effect refuses to end the drop; the first that refuses ends the question.
 template <class S, class Stage>
-bool settle_refused_hooks(EffectStates<S>& states, Stage& stage) {
+bool settle_refused_hooks(EffectStates<S>& states, Stage&& stage) {
   bool refused = false;
   states.each([&]<class E>(auto& state) {
     if constexpr (requires { E::settle_refused(state, stage); })

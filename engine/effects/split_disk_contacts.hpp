@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "engine/effects/disk_contact.hpp"
-#include "engine/parallel/pair_adjacency.hpp"
+#include "engine/neighbors/pair_adjacency.hpp"
 #include "engine/parallel/worker_team.hpp"
 
 namespace sandpile {

@@ -7,8 +7,8 @@
 #include <memory>
 #include <utility>
 
-#include "engine/scene/catalogue.hpp"
-#include "engine/scene/simulation.hpp"
+#include "engine/protocol/simulation.hpp"
+#include "engine/scene/effect_rules.hpp"
 
 namespace sandpile::catalogue_detail {
 

@@ -6,25 +6,24 @@
 // engine/protocol/drop_and_relax.hpp, through the drop interface below.
 #pragma once
 
-#include <algorithm>
 #include <cstdint>
 #include <memory>
-#include <string_view>
 #include <vector>
 
 #include "engine/effects/grain_loss.hpp"
-#include "engine/parallel/split_disk_contacts.hpp"
+#include "engine/effects/split_disk_contacts.hpp"
 #include "engine/parallel/worker_team.hpp"
 #include "engine/protocol/drop_and_relax.hpp"
 #include "engine/protocol/drop_placement.hpp"
+#include "engine/protocol/effect_folds.hpp"
+#include "engine/protocol/effect_states.hpp"
+#include "engine/protocol/energy_guard.hpp"
 #include "engine/protocol/explicit_bodies.hpp"
 #include "engine/protocol/runner.hpp"
-#include "engine/scene/effect_folds.hpp"
-#include "engine/scene/effect_states.hpp"
-#include "engine/scene/energy_guard.hpp"
+#include "engine/protocol/simulation_stage.hpp"
+#include "engine/protocol/simulation_state.hpp"
 #include "engine/scene/pair_kinds.hpp"
 #include "engine/scene/scene.hpp"
-#include "engine/scene/simulation_state.hpp"
 #include "engine/state/snapshot_of.hpp"
 
 namespace sandpile {
@@ -32,42 +31,24 @@ namespace sandpile {
 template <class S>
 class Simulation final : public Runner {
   using Laws = typename S::Laws;
-  using MovingOwner = typename MovingSetOwner<S>::type;
   static constexpr bool with_platform = S::has_named("platform");
   friend struct SimulationState;
+  friend class SimulationStage<Simulation>;
 
  public:
   using Scene = S;
   static constexpr bool spinning = Laws::needs_rotation;
 
-  // What a hook may touch of the running scene (effect.hpp).
-  class Stage {
-   public:
-    explicit Stage(Simulation& s) : s_(s) {}
-    World& world() { return s_.world_; }
-    Spins* spins() { return s_.spin_ptr(); }
-    Integrator& integrator() { return s_.integrator_; }
-    VerletList& neighbors() { return s_.neighbors_; }
-    const SceneConfig& config() const { return s_.config_; }
-    std::int64_t step() const { return s_.steps_; }
-    static constexpr bool has(std::string_view effect) { return S::has_named(effect); }
-    // Removes the flagged grains from the world, the integrator and every effect's state.
-    void remove_grains(const std::vector<bool>& flags) { s_.remove_grains(flags); }
-
-   private:
-    Simulation& s_;
-  };
+  using Stage = SimulationStage<Simulation>;  // what a hook may touch
 
   explicit Simulation(const SceneConfig& config)
       : config_(config),
         integrator_(config.integrator, scene_dt(config)),
-        neighbors_(config.skin_fraction * 2 * mean_radius(config)),
+        neighbors_(config.skin_fraction * 2 * config.mean_disk_radius_m()),
         placement_(config),
         states_(config, integrator_.dt()) {
     guard_.max_fraction = config.guard.max_overlap_fraction;
-    S::for_each([&]<class E>() {
-      if constexpr (requires { E::setup(world_, config_); }) E::setup(world_, config_);
-    });
+    setup_hooks<S>(world_, config_);
     for (const auto& b : config.bodies) {
       add_body(world_, b, config.material.density);
       add_spins(b.angle_rad, b.omega_rad_s);
@@ -77,12 +58,7 @@ class Simulation final : public Runner {
 
   const SceneConfig& config() const override { return config_; }
   const World& world() const override { return world_; }
-  const Spins* spins() const override {
-    if constexpr (spinning)
-      return &spins_;
-    else
-      return nullptr;
-  }
+  const Spins* spins() const override { return spins_or_null(spins_); }
   double dt() const override { return integrator_.dt(); }
   std::int64_t steps() const override { return steps_; }
   std::int64_t drops_done() const override { return drops_; }
@@ -114,14 +90,16 @@ class Simulation final : public Runner {
 
   // The stages of one step.
   void step() {
-    for_moving_slices([&](const auto& r) { integrator_.predict(world_.disks, spin_ptr(), r); });
+    // The integrator treats every disk on its own: slices change only who computes what.
+    for_slices(*team_, moving_disks(),
+               [&](const auto& r) { integrator_.predict(world_.disks, spin_ptr(), r); });
     update_neighbors();
     compute_forces();
-    for_moving_slices([&](const auto& r) { integrator_.correct(world_.disks, spin_ptr(), r); });
+    for_slices(*team_, moving_disks(),
+               [&](const auto& r) { integrator_.correct(world_.disks, spin_ptr(), r); });
     world_.time_s += dt();
     ++steps_;
-    Stage st(*this);
-    after_step_hooks(states_, st);
+    after_step_hooks(states_, Stage(*this));
   }
   double energy_budget() {
     return kinetic_energy() + field_energy(budget_floor_y(world_)) + elastic_energy();
@@ -138,18 +116,13 @@ class Simulation final : public Runner {
     const auto grain = placement_.place(world_, top_m);
     add_spins(0, 0);
     disks_changed();
-    Stage st(*this);
-    begin_drop_hooks(states_, st, drops_, grain);
+    begin_drop_hooks(states_, Stage(*this), drops_, grain);
     return grain;
   }
-  bool settle_refused() {
-    Stage st(*this);
-    return settle_refused_hooks(states_, st);
-  }
+  bool settle_refused() { return settle_refused_hooks(states_, Stage(*this)); }
   GrainLoss end_drop(std::int32_t dropped_grain) {
     GrainLoss tally{0, 0.0, dropped_grain};
-    Stage st(*this);
-    end_drop_hooks(states_, st, tally);
+    end_drop_hooks(states_, Stage(*this), tally);
     return tally;
   }
   const DropWatcher& watcher() const { return watcher_; }
@@ -157,80 +130,39 @@ class Simulation final : public Runner {
   const StateOf<E>& state_of() const {
     return states_.template of<E>();
   }
-  const typename Laws::SpinState& spin_state() const { return spins_; }
   // What the stages visit: the set an effect chooses, or every disk (grain).
-  auto moving_disks() const {
-    if constexpr (std::is_void_v<MovingOwner>)
-      return AllDisks{world_.disks.size()};
-    else
-      return MovingOwner::moving_disks(states_.template of<MovingOwner>());
-  }
-  auto moving_grains() const {
-    if constexpr (std::is_void_v<MovingOwner>)
-      return AllGrains{world_.grain_count()};
-    else
-      return MovingOwner::moving_grains(states_.template of<MovingOwner>());
-  }
+  auto moving_disks() const { return moving_disks_of(states_, world_); }
+  auto moving_grains() const { return moving_grains_of(states_, world_); }
 
  private:
-  static double mean_radius(const SceneConfig& c) {
-    return c.model == GrainModel::composite ? c.grain.size_m / c.grain.l_over_r : c.grain.size_m;
-  }
-
-  // Calls f with the moving disks, or with each thread's slice of them: the integrator treats
-  // every disk on its own, so slices change nothing but who computes what.
-  template <class F>
-  void for_moving_slices(F&& f) {
-    const auto moving = moving_disks();
-    if (!team_->shares(moving.size())) {
-      f(moving);
-      return;
-    }
-    team_->run(moving.size(),
-               [&](std::size_t b, std::size_t e, int) { f(slice_of(moving, b, e)); });
-  }
-  Spins* spin_ptr() {
-    if constexpr (spinning)
-      return &spins_;
-    else
-      return nullptr;
-  }
-
-  // Spins of the disks appended since the last call, I = m r²/2.
+  Spins* spin_ptr() { return spins_or_null(spins_); }
   void add_spins(double angle, double omega) {
-    if constexpr (spinning) {
-      const auto& d = world_.disks;
-      for (auto k = static_cast<std::int32_t>(spins_.omega.size()); k < d.size(); ++k)
-        spins_.append(0.5 * d.mass[k] * d.radius[k] * d.radius[k], angle, omega);
-    }
+    if constexpr (spinning) spins_.append_new_disks(world_.disks, angle, omega);
   }
   void disks_changed() {
     integrator_.resize(world_.disks.size(), spinning);
-    Stage st(*this);
-    disks_added_hooks(states_, st);
+    disks_added_hooks(states_, Stage(*this));
     neighbors_.invalidate();
   }
   void remove_grains(const std::vector<bool>& flags) {
     const auto kept = world_.remove_grains(flags);
     integrator_.compact(kept);
     if constexpr (spinning) spins_.compact(kept);
-    Stage st(*this);
-    grains_removed_hooks(states_, st, flags);
+    grains_removed_hooks(states_, Stage(*this), flags);
   }
 
   void update_neighbors() {
     const bool rebuilt = neighbors_.update(world_, with_platform, moving_disks(), team_.get());
     if (!neighbors_.positions_finite()) fail_non_finite(steps_, world_.time_s);
     if (!rebuilt) return;
-    Stage st(*this);
-    if (after_rebuild_hooks(states_, st)) {
+    if (after_rebuild_hooks(states_, Stage(*this))) {
       neighbors_.invalidate();
       neighbors_.update(world_, with_platform, moving_disks());
     }
   }
 
   void compute_forces() {
-    auto hook = contact_hook();
+    auto hook = contact_hook_of(states_, world_);
     using Ctx = ForceContext<Laws, SceneConfig, decltype(moving_disks()), decltype(moving_grains()),
                              decltype(hook)>;
     Ctx ctx{world_,         spins_,          config_, neighbors_, guard_,
@@ -238,15 +170,6 @@ class Simulation final : public Runner {
     fold_forces<S>(ctx);
     throw_if_tripped(guard_, steps_, world_.time_s);
   }
-  auto contact_hook() {
-    if constexpr (requires {
-                    MovingOwner::contact_hook(states_.template of<MovingOwner>(), world_);
-                  })
-      return MovingOwner::contact_hook(states_.template of<MovingOwner>(), world_);
-    else
-      return NoContactHook{};
-  }
-
   // Energy stored in overlaps and stretched springs: grains spawned overlapping release it.
   double elastic_energy() {
     neighbors_.update(world_, with_platform, moving_disks());

@@ -1,4 +1,4 @@
-#include "engine/parallel/pair_adjacency.hpp"
+#include "engine/neighbors/pair_adjacency.hpp"
 
 #include "engine/neighbors/verlet_list.hpp"
 

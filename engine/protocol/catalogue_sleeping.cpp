@@ -1,5 +1,5 @@
 // The scenes with sleeping (see catalogue_types.hpp).
-#include "engine/scene/catalogue_types.hpp"
+#include "engine/protocol/catalogue_types.hpp"
 
 namespace sandpile::catalogue_detail {
 

@@ -13,7 +13,7 @@
 #include <type_traits>
 #include <vector>
 
-#include "engine/scene/effect_states.hpp"
+#include "engine/protocol/effect_states.hpp"
 #include "engine/state/byte_codec.hpp"
 #include "engine/state/rng.hpp"
 
