@@ -40,21 +40,8 @@ if(SANDPILE_SANITIZE)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
-# The model version enters every run id: bump it when a change alters results.
-# 2: sleeping grains also wake when their support leaves; load no longer wakes them by default.
-# 3: sleeping defaults: wake and leave speeds 5 cm/s, sleep time 4 ms, the support check, and
-#    a sleeping disk is a fixed body (m_eff = the awake disk's mass) to an awake one.
-# 4: an awake disk sliding along a sleeping one faster than 5 cm/s wakes it.
-# 5: sleeping defaults: wake, leave and slide speeds 1 cm/s (the avalanche tail at N = 300).
-# 6: sleeping defaults: wake and leave speeds 5 cm/s, slide speed 1 cm/s, and every drop ends
-#    with the whole heap woken (wake_all_every = 1; at N = 1100 one of two seeds still stored a
-#    slope, studies/sleeping/README.md).
-# 7: sleeping default: closing wake speed 1 cm/s (drop for drop, 5 cm/s lost the avalanches
-#    that awake grains start); the refresh time after a refresh, off by default.
-# 8: sleeping defaults: the refresh at every fifth drop, and the heap kept awake 50 ms after it
-#    (refresh_time; at N = 1100 version 7 still stored a slope).
-# 9: a woken disk starts with no force carried (Verlet's first half-kick applied what its slot
-#    gathered while it slept).
+# The model version enters every run id: bump it when a change alters results (what each
+# version changed: studies/sleeping/README.md, "Model versions").
 set(SANDPILE_MODEL_VERSION 9)
 execute_process(COMMAND git describe --always --dirty WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
                 OUTPUT_VARIABLE SANDPILE_GIT_DESCRIBE OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
@@ -75,6 +62,8 @@ if(EXISTS ${CMAKE_SOURCE_DIR}/analysis/db/CMakeLists.txt)
 endif()
 # `sandpile reproduce` (the paper figure by figure) builds on all of the above.
 add_subdirectory(analysis/reproduce)
+# The executable wires the commands of all of the above.
+add_subdirectory(sweep/app)
 
 if(SANDPILE_TESTS)
   enable_testing()

@@ -28,15 +28,5 @@ target_include_directories(sandpile_cli PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(sandpile_cli PUBLIC sandpile_engine sandpile_render CLI11::CLI11 fmt::fmt
   PRIVATE sandpile_study sandpile_scheduler sandpile_store sandpile_warnings)
 
-add_executable(sandpile cli/main.cpp cli/check_command.cpp cli/run_command.cpp cli/store_commands.cpp
-  cli/drops_so_far.cpp cli/forget_command.cpp cli/cost_rate.cpp cli/unexpected_arguments.cpp
-  cli/submit_command.cpp)
-find_package(nlohmann_json REQUIRED)
-target_link_libraries(sandpile PRIVATE sandpile_cli sandpile_study sandpile_scheduler sandpile_store
-  nlohmann_json::nlohmann_json sandpile_warnings)
-if(TARGET sandpile_analysis)
-  target_link_libraries(sandpile PRIVATE sandpile_analysis)
-  target_compile_definitions(sandpile PRIVATE SANDPILE_HAVE_ANALYSIS=1)
-endif()
-set_target_properties(sandpile PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
-target_compile_definitions(sandpile PRIVATE SANDPILE_VERSION="${PROJECT_VERSION}+${SANDPILE_GIT_DESCRIBE}")
+# The `sandpile` executable is sweep/app/ (added by the top-level CMakeLists.txt after the
+# analysis, whose commands it also registers).

@@ -24,8 +24,3 @@ add_library(sandpile_analysis_db STATIC
 target_link_libraries(sandpile_analysis_db
   PUBLIC sandpile_analysis sandpile_store
   PRIVATE sandpile_study sandpile_warnings)
-# The executable gets the database analyses when this directory is part of the build.
-if(TARGET sandpile)
-  target_link_libraries(sandpile PRIVATE sandpile_analysis_db)
-  target_compile_definitions(sandpile PRIVATE SANDPILE_HAVE_ANALYSIS_DB=1)
-endif()

@@ -21,6 +21,3 @@ target_link_libraries(sandpile_reproduce
   PRIVATE sandpile_warnings)
 target_compile_definitions(sandpile_reproduce
   PRIVATE SANDPILE_VERSION="${PROJECT_VERSION}+${SANDPILE_GIT_DESCRIBE}")
-if(TARGET sandpile)
-  target_link_libraries(sandpile PRIVATE sandpile_reproduce)
-endif()

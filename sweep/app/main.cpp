@@ -1,4 +1,5 @@
-// sandpile: one executable, subcommands registered by each part of the toolkit.
+// sandpile: one executable. The composition root: it sits above the sweep and the analysis and
+// registers the commands of each; nothing below includes it.
 #include <fmt/format.h>
 #include <CLI/CLI.hpp>
 
