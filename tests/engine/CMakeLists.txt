@@ -5,6 +5,7 @@ sandpile_add_test(test_engine
   SOURCES
     effects/test_collision.cpp
     effects/test_effect_list.cpp
+    effects/test_new_effects.cpp
     effects/test_sleeping.cpp
     effects/test_wake_rules.cpp
     effects/test_waking.cpp
@@ -15,6 +16,7 @@ sandpile_add_test(test_engine
     measure/test_measure.cpp
     measure/test_probe_measures.cpp
     measure/test_slope_lines.cpp
+    neighbors/test_verlet_list.cpp
     parallel/test_split_contacts.cpp
     parallel/test_threads_same_bits.cpp
     parallel/test_worker_team.cpp
