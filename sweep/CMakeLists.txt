@@ -11,6 +11,9 @@ add_library(sandpile_cli STATIC
   cli/simulate_outputs.cpp
   cli/drop_progress_line.cpp
   cli/output_path.cpp
+  cli/output_file.cpp
+  cli/output_guard.cpp
+  cli/finish_command.cpp
   cli/summary_json.cpp
   cli/bench_command.cpp
   cli/bench_sleeping.cpp
@@ -29,7 +32,7 @@ target_link_libraries(sandpile_cli PUBLIC sandpile_engine sandpile_render CLI11:
   PRIVATE sandpile_study sandpile_scheduler sandpile_store sandpile_warnings)
 
 add_executable(sandpile cli/main.cpp cli/check_command.cpp cli/run_command.cpp cli/store_commands.cpp
-  cli/drops_so_far.cpp cli/forget_command.cpp cli/cost_rate.cpp cli/unexpected_arguments.cpp
+  cli/drops_so_far.cpp cli/forget_command.cpp cli/cost_rate.cpp cli/cost_guard.cpp cli/unexpected_arguments.cpp
   cli/submit_command.cpp)
 find_package(nlohmann_json REQUIRED)
 target_link_libraries(sandpile PRIVATE sandpile_cli sandpile_study sandpile_scheduler sandpile_store

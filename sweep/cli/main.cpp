@@ -6,6 +6,7 @@
 #include "engine/render/font_caches.hpp"
 #include "sweep/cli/commands.hpp"
 #include "sweep/cli/exit_codes.hpp"
+#include "sweep/cli/finish_command.hpp"
 #include "sweep/cli/unexpected_arguments.hpp"
 #ifdef SANDPILE_HAVE_ANALYSIS_DB
 #include "analysis/db/register_db_analyses.hpp"
@@ -55,5 +56,5 @@ int main(int argc, char** argv) {
   }
   // cairo's text leaves fontconfig caches behind; release them so leak checkers stay quiet.
   sandpile::render::release_font_caches();
-  return status;
+  return sandpile::cli::finish_command(status);
 }

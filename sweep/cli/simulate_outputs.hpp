@@ -5,6 +5,7 @@
 
 #include <cstdint>
 #include <cstdio>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -13,6 +14,7 @@
 #include "engine/protocol/runner.hpp"
 #include "engine/render/vtk_writer.hpp"
 #include "engine/scene/scene_config.hpp"
+#include "sweep/cli/output_file.hpp"
 
 namespace sandpile::cli {
 
@@ -29,34 +31,30 @@ struct SimulateOptions {
   std::string dump;                 // particle dump, all frames in one file (.dump or .xyz)
   std::string colour = "grain";
   int width = 1200;
-  int threads = 1;  // inside the one pile; the results are the same bits whatever the count
+  int threads = 1;     // inside the one pile; the results are the same bits whatever the count
+  bool force = false;  // write an output even over the scene file or an SQLite file
 };
 
 // Throws CLI::ValidationError (a usage error) for an option the scene's protocol has no use
 // for: -o, --grains or --snapshot-every on explicit bodies, --trajectory on drop-and-relax.
-// Makes the parent folders of every output file.
+// Refuses (std::runtime_error) an output that is the scene file or an SQLite file without
+// --force, and a picture that is neither .png nor .svg before anything is simulated. Makes the
+// parent folders of every output file.
 void check_simulate_outputs(const SceneConfig& scene, const SimulateOptions& options);
 
-// Pictures, VTK and dump frames at chosen drop counts.
+// Pictures, VTK and dump frames at chosen drop counts, each file replaced only once complete
+// (output_file.hpp); the dump, all frames in one file, appears with the final state.
 class SnapshotWriter {
  public:
-  explicit SnapshotWriter(const SimulateOptions& o) : o_(o) {}
+  explicit SnapshotWriter(const SimulateOptions& o);
+  ~SnapshotWriter();
   void write(const Runner& runner, const DropMeasurement* measure, bool final_state);
 
  private:
   const SimulateOptions& o_;
   std::vector<render::VtkSeriesEntry> series_;
   std::int64_t dump_frames_ = 0;
-};
-
-// The per-drop CSV or the trajectory: a file, or stdout for "" and "-".
-struct File {
-  std::FILE* f = nullptr;
-  bool owned = false;
-  explicit File(const std::string& path);
-  ~File();
-  File(const File&) = delete;
-  File& operator=(const File&) = delete;
+  std::unique_ptr<OutputFile> dump_;
 };
 
 }  // namespace sandpile::cli

@@ -4,8 +4,9 @@
 #include <fmt/ranges.h>
 
 #include <CLI/CLI.hpp>
+#include <chrono>
+#include <cmath>
 #include <filesystem>
-#include <fstream>
 #include <iostream>
 #include <memory>
 #include <optional>
@@ -17,6 +18,8 @@
 #include "sweep/cli/commands.hpp"
 #include "sweep/cli/drops_so_far.hpp"
 #include "sweep/cli/number_checks.hpp"
+#include "sweep/cli/output_file.hpp"
+#include "sweep/cli/output_guard.hpp"
 #include "sweep/cli/output_path.hpp"
 #include "sweep/cli/resolve_run.hpp"
 #include "sweep/cli/shard_progress.hpp"
@@ -24,6 +27,7 @@
 #include "sweep/store/json_dump.hpp"
 #include "sweep/store/merge.hpp"
 #include "sweep/store/query.hpp"
+#include "sweep/store/read_interrupt.hpp"
 #include "sweep/store/schema.hpp"
 #include "sweep/store/snapshot_codec.hpp"
 #include "sweep/store/statement.hpp"
@@ -85,36 +89,41 @@ void status(const std::string& path) {
 struct QueryOptions {
   std::string db, sql;
   bool csv = false, json = false;
+  std::optional<double> timeout_s;
 };
 
 void query(const QueryOptions& o) {
   store::SqliteDb db = store::open_store_read_only(o.db);
-  store::write_query(db, o.sql, output_format(o.csv, o.json), std::cout);
+  std::optional<store::ReadDeadline> deadline;
+  if (o.timeout_s)
+    deadline.emplace(db.handle(), std::chrono::milliseconds(
+                                      static_cast<std::int64_t>(std::ceil(*o.timeout_s * 1000))));
+  OutputFile out("-");
+  try {
+    store::write_query(db, o.sql, output_format(o.csv, o.json), out.stream());
+    out.commit();
+  } catch (const store::StoreError&) {
+    if (deadline && deadline->timed_out())
+      throw std::runtime_error(
+          fmt::format("{}: the query ran longer than --timeout {} s and was "
+                      "stopped; what it printed is incomplete",
+                      o.db, *o.timeout_s));
+    throw;
+  }
 }
 
-void export_command(const std::string& path, const std::string& table, const std::string& out) {
-  store::SqliteDb db = store::open_store_read_only(path);
-  if (out.empty() || out == "-") {
-    store::export_table(db, table, std::cout);
-    return;
-  }
-  make_parent_folders(out);
-  // Written beside the target and renamed, so a failed export leaves no half file behind.
-  const std::filesystem::path target(out);
-  const std::filesystem::path partial = target.string() + ".partial";
-  {
-    std::ofstream file(partial, std::ios::binary);
-    if (!file) throw std::runtime_error(fmt::format("cannot write '{}'", out));
-    try {
-      store::export_table(db, table, file);
-    } catch (...) {
-      file.close();
-      std::filesystem::remove(partial);
-      throw;
-    }
-    if (!file.flush()) throw std::runtime_error(fmt::format("cannot write '{}'", out));
-  }
-  std::filesystem::rename(partial, target);
+struct ExportOptions {
+  std::string db, table, output;
+  bool force = false;
+};
+
+void export_command(const ExportOptions& o) {
+  refuse_output_over_inputs(o.output, "-o", {o.db}, o.force);
+  store::SqliteDb db = store::open_store_read_only(o.db);
+  make_parent_folders(o.output);
+  OutputFile out(o.output);
+  store::export_table(db, o.table, out.stream());
+  out.commit();
 }
 
 void merge(const std::string& out, const std::vector<std::string>& shards, bool json) {
@@ -133,6 +142,7 @@ struct SnapshotOptions {
   std::string db, run, output, colour = "grain";
   std::optional<std::int64_t> drop;
   int width_px = 1200;
+  bool force = false;
 };
 
 struct StatusOptions {
@@ -179,25 +189,26 @@ void snapshot(const SnapshotOptions& o) {
   }
   if (o.output.empty())
     throw std::runtime_error("snapshot: -o FILE (.png, .svg, .dump or .xyz) is required");
+  refuse_output_over_inputs(o.output, "-o", {o.db}, o.force);
   store::Statement select =
       db.prepare("SELECT state FROM snapshots WHERE run_id = ?1 AND \"drop\" = ?2");
   select.bind_all(std::string_view(run), *o.drop);
   select.step();
   const PileSnapshot pile = store::decode_snapshot(select.column_blob(0));
   make_parent_folders(o.output);
+  OutputFile out(o.output, OutputFile::Kind::by_path);
+  std::optional<render::RenderError> error;
   if (render::dump_format_of(o.output)) {
-    if (const auto error = render::write_dump_frame(pile, o.output, false))
-      throw std::runtime_error(error->message);
-    fmt::print(stderr, "wrote {} (run {}, drop {})\n", o.output, run, *o.drop);
-    return;
+    error = render::write_dump_frame(pile, out.write_path(), false);
+  } else {
+    render::PictureOptions picture;
+    picture.width_px = o.width_px;
+    picture.colour =
+        o.colour == "speed" ? render::ColourMode::by_speed : render::ColourMode::by_grain;
+    error = render::write_pile_picture(pile, out.write_path(), picture);
   }
-  render::PictureOptions picture;
-  picture.width_px = o.width_px;
-  picture.colour =
-      o.colour == "speed" ? render::ColourMode::by_speed : render::ColourMode::by_grain;
-  if (const auto error = render::write_pile_picture(pile, o.output, picture)) {
-    throw std::runtime_error(error->message);
-  }
+  if (error) throw std::runtime_error(with_target_name(error->message, out));
+  out.commit();
   fmt::print(stderr, "wrote {} (run {}, drop {})\n", o.output, run, *o.drop);
 }
 
@@ -238,17 +249,24 @@ void register_store_commands(CLI::App& app) {
       ->required();
   auto* csv = query_cmd->add_flag("--csv", q->csv, "CSV instead of an aligned table");
   query_cmd->add_flag("--json", q->json, "JSON (an array of objects)")->excludes(csv);
+  query_cmd
+      ->add_option("--timeout", q->timeout_s,
+                   "Stop the query after this many seconds (exit 1); Ctrl-C stops it too (130)")
+      ->check(positive_number());
   query_cmd->callback([q] { query(*q); });
 
-  auto e = std::make_shared<std::array<std::string, 3>>();
+  auto e = std::make_shared<ExportOptions>();
   auto* export_cmd = app.add_subcommand("export", "Write a table or view of a store as CSV");
-  export_cmd->add_option("db", (*e)[0], "Result store (SQLite)")
+  export_cmd->add_option("db", e->db, "Result store (SQLite)")
       ->required()
       ->check(CLI::ExistingFile);
-  export_cmd->add_option("table", (*e)[1], "Table or view, e.g. drops, run_summary")->required();
-  export_cmd->add_option("-o,--output", (*e)[2],
-                         "CSV file (default stdout); missing folders are made");
-  export_cmd->callback([e] { export_command((*e)[0], (*e)[1], (*e)[2]); });
+  export_cmd->add_option("table", e->table, "Table or view, e.g. drops, run_summary")->required();
+  export_cmd->add_option("-o,--output", e->output,
+                         "CSV file (default stdout), replaced only once complete; missing "
+                         "folders are made");
+  export_cmd->add_flag("--force", e->force,
+                       "Write -o even over the store itself or another SQLite file");
+  export_cmd->callback([e] { export_command(*e); });
 
   auto out = std::make_shared<std::string>();
   auto shards = std::make_shared<std::vector<std::string>>();
@@ -267,10 +285,11 @@ void register_store_commands(CLI::App& app) {
   snap_cmd->add_option("--run", s->run, "Run id, or a unique prefix of it")
       ->required()
       ->check(non_empty("a run id or a unique prefix of one"));
-  snap_cmd->add_option("--drop", s->drop, "Drop count of the snapshot");
+  snap_cmd->add_option("--drop", s->drop, "Drop count of the snapshot")->check(integer_at_least(0));
   snap_cmd->add_option("-o,--output", s->output,
                        "Picture (.png, .svg) or particle dump (.dump, .lammpstrj: LAMMPS text; "
                        ".xyz, .extxyz: extended XYZ)");
+  snap_cmd->add_flag("--force", s->force, "Write -o even over the store or another SQLite file");
   snap_cmd->add_option("--colour", s->colour, "Disk colours: grain or speed")
       ->check(CLI::IsMember({"grain", "speed"}));
   snap_cmd->add_option("--width", s->width_px, "Picture width in pixels")

@@ -58,6 +58,10 @@ inline Ran run_in(const std::filesystem::path& dir, const std::string& args,
   return run_shell(dir, env + " '" + SANDPILE_BINARY + "' " + args);
 }
 
+inline bool has(const std::string& text, const std::string& part) {
+  return text.find(part) != std::string::npos;
+}
+
 inline std::string source_file(const std::string& relative) {
   return std::string(SANDPILE_SOURCE_DIR) + "/" + relative;
 }
