@@ -3,6 +3,7 @@
 // one ResultStore connection, which serialises them.
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <chrono>
 #include <exception>
 #include <thread>
@@ -17,6 +18,20 @@
 namespace sandpile::scheduler {
 
 namespace {
+
+// After the store refused a write of a run: its lease ended, or why that failed too.
+std::string end_lease(store::ResultStore& store, const std::string& run_id,
+                      const std::string& owner) {
+  try {
+    store.release_run(run_id, owner);
+    return "the run is pending again (from its last stored checkpoint, if any)";
+  } catch (const std::exception& e) {
+    return fmt::format(
+        "ending its lease failed as well ({}); the next `sandpile run` on this "
+        "host frees it at once, one elsewhere once the lease expires",
+        e.what());
+  }
+}
 
 void work(SweepContext& context, const std::string& owner) {
   while (!StopSignal::requested()) {
@@ -35,13 +50,21 @@ void work(SweepContext& context, const std::string& owner) {
       });
       context.leases().forget(claim.run_id);
       context.record(claim, owner, outcome, lost->load());
-    } catch (const store::StoreError& e) {
-      // The file refused a write of this run (lease lost meanwhile, disk full): the run stays
-      // with whoever holds it, or is taken over when its lease expires.
+    } catch (const store::LeaseLost& e) {
+      // Another process took the run over after a stall: it is theirs to finish.
       context.leases().forget(claim.run_id);
       context.progress().run_released(claim.run_id);
-      fmt::print(stderr, "sandpile run: run {} ({}) left unfinished: {}\n", claim.run_id,
-                 plan->label, e.what());
+      fmt::print(stderr, "sandpile run: run {} ({}) left to the process that holds it now: {}\n",
+                 claim.run_id, plan->label, e.what());
+    } catch (const store::StoreError& e) {
+      // The file itself refused a write (disk full, a table missing, read-only): no other run
+      // can be stored either, so the sweep ends with this message and exit 1, and the run goes
+      // back to pending rather than sitting under this process's dead lease.
+      context.leases().forget(claim.run_id);
+      context.progress().run_released(claim.run_id);
+      throw store::StoreError(fmt::format("run {} ({}) stopped, the store refused a write: {}; {}",
+                                          claim.run_id, plan->label, e.what(),
+                                          end_lease(context.store(), claim.run_id, owner)));
     }
   }
 }
@@ -52,9 +75,12 @@ SweepSummary run_sweep(const sweep::Study& study, const SchedulerOptions& option
   const auto started = std::chrono::steady_clock::now();
   StopSignal stop;
   SweepContext context(study, options);
-  const int threads = options.threads > 0
-                          ? options.threads
-                          : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  const int asked = options.threads > 0
+                        ? options.threads
+                        : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  // No more workers than runs left to claim: `--threads 4096` for 2 runs once started 4096.
+  const std::int64_t open = context.before().pending + context.before().running;
+  const int threads = static_cast<int>(std::clamp<std::int64_t>(open, 1, asked));
   {
     ProgressDisplay display(context.progress(), options.quiet, options.progress_interval);
     std::vector<std::thread> workers;

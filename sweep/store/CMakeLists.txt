@@ -4,7 +4,9 @@ add_library(sandpile_store STATIC
   drop_table.cpp
   forget.cpp
   merge.cpp
+  open_failure.cpp
   query.cpp
+  read_interrupt.cpp
   read_only_location.cpp
   result_store.cpp
   result_store_data.cpp
@@ -17,5 +19,5 @@ add_library(sandpile_store STATIC
 # Headers are included as "sweep/store/..." and "engine/measure/...", from the repository root.
 target_include_directories(sandpile_store PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/../..)
 target_compile_features(sandpile_store PUBLIC cxx_std_20)
-target_link_libraries(sandpile_store PUBLIC SQLite::SQLite3 fmt::fmt nlohmann_json::nlohmann_json
+target_link_libraries(sandpile_store PUBLIC SQLite::SQLite3 Threads::Threads fmt::fmt nlohmann_json::nlohmann_json
   PRIVATE sandpile_warnings)

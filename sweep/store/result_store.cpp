@@ -23,9 +23,9 @@ void require_lease(SqliteDb& db, std::string_view run_id, std::string_view owner
   const std::string status = lease->column_text(0);
   const std::optional<std::string> holder = lease->column_optional_text(1);
   if (status != "running" || holder != owner) {
-    throw_store_error(db.path(),
-                      fmt::format("cannot {} run {}: it is {} and leased to {}, not {}", action,
-                                  run_id, status, holder.value_or("nobody"), owner));
+    throw LeaseLost(fmt::format("{}: cannot {} run {}: it is {} and leased to {}, not {}",
+                                db.path(), action, run_id, status, holder.value_or("nobody"),
+                                owner));
   }
 }
 

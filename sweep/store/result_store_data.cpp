@@ -18,9 +18,8 @@ void ResultStore::save_checkpoint(std::string_view run_id, std::string_view owne
       db_.reuse("SELECT 1 FROM runs WHERE id = ?1 AND status = 'running' AND lease_owner = ?2");
   lease->bind_all(run_id, owner);
   if (!lease->step()) {
-    throw_store_error(db_.path(), fmt::format("cannot checkpoint run {}: {} does not hold its "
-                                              "lease",
-                                              run_id, owner));
+    throw LeaseLost(fmt::format("{}: cannot checkpoint run {}: {} does not hold its lease",
+                                db_.path(), run_id, owner));
   }
   db_.reuse(
          "INSERT INTO checkpoints (run_id, \"drop\", state, created) VALUES (?1, ?2, ?3, ?4) "

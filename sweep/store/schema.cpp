@@ -8,9 +8,12 @@
 
 #include <array>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "sweep/store/drop_table.hpp"
+#include "sweep/store/open_failure.hpp"
+#include "sweep/store/read_interrupt.hpp"
 #include "sweep/store/statement.hpp"
 
 namespace sandpile::store {
@@ -156,9 +159,42 @@ std::int64_t single_integer(SqliteDb& db, std::string_view sql) {
   return statement.column_int(0);
 }
 
+// The tables and views every schema version since 1 has. A store missing one (dropped by
+// hand, or an interrupted copy) is refused at open by name, not met later as a raw "no such
+// table" in the middle of a run.
+constexpr std::array<std::pair<std::string_view, std::string_view>, 11> required_objects{{
+    {"table", "studies"},
+    {"table", "runs"},
+    {"table", "study_runs"},
+    {"table", "results"},
+    {"table", "checkpoints"},
+    {"table", "snapshots"},
+    {"table", "analyses"},
+    {"table", "drops"},
+    {"view", "run_summary"},
+    {"view", "study_progress"},
+    {"view", "mean_slope_by_l_over_r"},
+}};
+
+void check_required_objects(SqliteDb& db) {
+  Statement present = db.prepare("SELECT 1 FROM sqlite_master WHERE type = ?1 AND name = ?2");
+  for (const auto& [type, name] : required_objects) {
+    present.reset();
+    present.bind_all(type, name);
+    if (!present.step())
+      throw_store_error(db.path(),
+                        fmt::format("is a sandpile result store without its {} \"{}\" (every "
+                                    "store since schema version 1 has it): it was altered outside "
+                                    "sandpile or only partly copied; it was left untouched; "
+                                    "restore it from a copy or merge its shards again",
+                                    type, name));
+  }
+}
+
 // Shared by both open functions: identity checks and (optionally) the integrity check.
 Acceptance inspect(SqliteDb& db, const OpenOptions& options) {
   const Acceptance acceptance = accept_identity(read_identity(db), db.path());
+  if (acceptance != Acceptance::empty) check_required_objects(db);
   if (acceptance != Acceptance::empty && options.quick_check) check_integrity(db);
   return acceptance;
 }
@@ -173,10 +209,7 @@ FileIdentity read_identity(SqliteDb& db) {
     identity.schema_objects = single_integer(db, "SELECT count(*) FROM sqlite_master");
     return identity;
   } catch (const StoreError&) {
-    throw_store_error(db.path(),
-                      fmt::format("cannot be read as an SQLite database ({}): it is corrupt, "
-                                  "truncated or another kind of file; it was left untouched",
-                                  sqlite3_errmsg(db.handle())));
+    throw_open_failure(db, "cannot be read as an SQLite database");
   }
 }
 
@@ -254,26 +287,38 @@ SqliteDb open_store(const std::filesystem::path& path, const OpenOptions& option
   // A first look outside any transaction, so a non-database fails with its own message
   // rather than as a failed BEGIN.
   inspect(db, OpenOptions{options.busy_timeout, false});
-  {
-    // Again under the write lock: another process may have created the schema meanwhile.
-    // BEGIN IMMEDIATE itself writes nothing, so a refusal here still leaves the file as it was.
-    Transaction transaction(db);
-    const FileIdentity identity = read_identity(db);
-    const Acceptance acceptance = accept_identity(identity, db.path());
-    if (acceptance != Acceptance::empty && options.quick_check) check_integrity(db);
-    if (acceptance != Acceptance::current) {
-      apply_migrations(db, identity.user_version, migrations());
+  try {
+    {
+      // Again under the write lock: another process may have created the schema meanwhile.
+      // BEGIN IMMEDIATE itself writes nothing, so a refusal here still leaves the file as it was.
+      Transaction transaction(db);
+      const FileIdentity identity = read_identity(db);
+      const Acceptance acceptance = accept_identity(identity, db.path());
+      if (acceptance != Acceptance::empty) check_required_objects(db);
+      if (acceptance != Acceptance::empty && options.quick_check) check_integrity(db);
+      if (acceptance != Acceptance::current) {
+        apply_migrations(db, identity.user_version, migrations());
+      }
+      sync_drop_columns(db);
+      transaction.commit();
     }
-    sync_drop_columns(db);
-    transaction.commit();
+    db.enable_wal();
+    db.exec("PRAGMA foreign_keys = ON");
+  } catch (const StoreError&) {
+    // A refusal of the file's content keeps its own message; a write that the location or the
+    // disk would not take is named as such.
+    const int code = sqlite3_extended_errcode(db.handle()) & 0xFF;
+    if (code == SQLITE_READONLY || code == SQLITE_FULL || code == SQLITE_IOERR ||
+        code == SQLITE_CANTOPEN)
+      throw_open_failure(db, "cannot be opened for writing");
+    throw;
   }
-  db.enable_wal();
-  db.exec("PRAGMA foreign_keys = ON");
   return db;
 }
 
 SqliteDb open_store_read_only(const std::filesystem::path& path, const OpenOptions& options) {
   SqliteDb db(path, OpenMode::read_only);
+  make_interruptible(db.handle());  // Ctrl-C stops a long read (read_interrupt.hpp)
   db.set_busy_timeout(options.busy_timeout);
   if (inspect(db, options) == Acceptance::empty) {
     throw_store_error(db.path(), "is an empty database, not a sandpile result store");

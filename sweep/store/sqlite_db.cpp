@@ -4,6 +4,8 @@
 #include <fmt/format.h>
 #include <sqlite3.h>
 
+#include "sweep/store/open_failure.hpp"
+#include "sweep/store/read_interrupt.hpp"
 #include "sweep/store/read_only_location.hpp"
 #include "sweep/store/statement.hpp"
 
@@ -39,12 +41,14 @@ void throw_store_error(std::string_view path, std::string_view what) {
 }
 
 void SqliteDb::Closer::operator()(sqlite3* db) const {
+  forget_interruptible(db);  // before the handle can go: a signal must not reach a closed one
   // close_v2 defers the close until outstanding statements are finalised instead of failing.
   sqlite3_close_v2(db);
 }
 
 SqliteDb::SqliteDb(const std::filesystem::path& path, OpenMode mode)
     : path_(path.string()), mode_(mode) {
+  require_regular_or_missing(path);
   sqlite3* raw = nullptr;
   // Read-only connections go through a URI: in a directory we cannot write, a WAL file is
   // opened immutable (read_only_location.hpp). A missing file stays SQLite's to report.

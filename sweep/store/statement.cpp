@@ -8,6 +8,7 @@
 #include <limits>
 #include <utility>
 
+#include "sweep/store/read_interrupt.hpp"
 #include "sweep/store/sqlite_db.hpp"
 
 namespace sandpile::store {
@@ -98,9 +99,15 @@ Statement& Statement::bind(int index, std::nullopt_t) {
 }
 
 bool Statement::step() {
-  const int rc = sqlite3_step(stmt_);
+  int rc = 0;
+  {
+    const ReadInProgress reading(sqlite3_db_handle(stmt_));
+    rc = sqlite3_step(stmt_);
+  }
   if (rc == SQLITE_ROW) return true;
   if (rc == SQLITE_DONE) return false;
+  if (rc == SQLITE_INTERRUPT && read_interrupted_by() != 0)
+    fail(fmt::format("stopped by signal {} while running", read_interrupted_by()));
   fail("running");
 }
 

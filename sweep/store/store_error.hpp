@@ -11,4 +11,12 @@ class StoreError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+// A write refused because this process no longer holds the run's lease (another process took
+// it over after a stall): the run is someone else's now, which is no failure of the file. Any
+// other StoreError during a run is the file's own (disk full, a table missing) and ends the run.
+class LeaseLost : public StoreError {
+ public:
+  using StoreError::StoreError;
+};
+
 }  // namespace sandpile::store

@@ -96,6 +96,26 @@ TEST_F(ReadOnlyStore, EveryReadCommandWorksAndLeavesTheDirectoryAsItWas) {
             1);
 }
 
+// The commands that write: refused as a read-only location, never called corrupt, so that
+// nobody deletes a good store for it (issue 35, item 7).
+TEST_F(ReadOnlyStore, WritingCommandsNameTheReadOnlyLocationNotCorruption) {
+  const auto before = file_bytes(db);
+  const auto copy = dir / "copy.sqlite";
+  std::filesystem::copy_file(db, copy);
+  const std::vector<std::vector<std::string>> commands{
+      {"forget", db.string(), "--study", "small", "--yes"},
+      {"run", study.string(), "--db", db.string(), "--retry-failed"},
+      {"merge", db.string(), copy.string()},
+  };
+  for (const auto& command : commands) {
+    const ProcessResult r = as_reader(command);
+    EXPECT_EQ(r.exit_code, 1) << fmt::format("{}", fmt::join(command, " ")) << "\n" << r.output;
+    EXPECT_NE(r.output.find("read-only location"), std::string::npos) << r.output;
+    EXPECT_EQ(r.output.find("corrupt"), std::string::npos) << r.output;
+  }
+  EXPECT_EQ(file_bytes(db), before);
+}
+
 TEST_F(ReadOnlyStore, ACorruptFileIsStillCalledCorrupt) {
   using std::filesystem::perms;
   std::filesystem::permissions(shared, perms::owner_all, std::filesystem::perm_options::add);
