@@ -13,7 +13,8 @@
 #include <vector>
 
 #include "sweep/cli/commands.hpp"
-#include "sweep/cli/cost_rate.hpp"
+#include "sweep/cli/cost_guard.hpp"
+#include "sweep/cli/exit_codes.hpp"
 #include "sweep/scheduler/progress.hpp"
 #include "sweep/store/json_dump.hpp"
 #include "sweep/study/study.hpp"
@@ -27,6 +28,7 @@ struct CheckOptions {
   std::string study;
   std::string database;
   bool json = false;
+  bool force = false;  // check a study above the input limits, as `run --force` would run it
 };
 
 struct Totals {
@@ -46,6 +48,7 @@ struct Report {
   sweep::StudyEstimate estimate;
   sweep::StoredStatus stored;
   Totals all, remaining;
+  CostVerdict guard;  // the runs `run` would start, as run_command weighs them
   CostRate rate;
 };
 
@@ -107,11 +110,11 @@ void print_text(const Report& r, const CheckOptions& o) {
       "disk-steps weight drop k by the k grains' disks; see sweep/study/study_check.hpp; wall "
       "time at {:.3g} disk-steps/s, {})\n",
       r.rate.disk_steps_per_s, r.rate.source);
-  const Totals& to_run = not_done ? r.remaining : r.all;
-  const WallTime w = wall_time(to_run.disk_steps_min, to_run.disk_steps_max, r.rate);
-  if (w.min_s > force_threshold_core_s) {
-    fmt::print("warning: {}: at least {} of one core; `sandpile run` asks for --force\n",
-               study.path, scheduler::duration_text(w.min_s));
+  if (r.guard.needs_force()) {
+    fmt::print(
+        "warning: {}: the {} run(s) `sandpile run` would start need at least {} of one "
+        "core; `sandpile run` asks for --force\n",
+        study.path, r.guard.runs, scheduler::duration_text(r.guard.wall.min_s));
   }
   for (const std::string& warning : r.estimate.warnings) fmt::print("warning: {}\n", warning);
 }
@@ -161,12 +164,15 @@ void print_json(const Report& r, const CheckOptions& o) {
       {"cost",
        {{"all", totals_json(r.all, r.rate)}, {"not_done", totals_json(r.remaining, r.rate)}}},
       {"disk_steps_per_s", {{"value", r.rate.disk_steps_per_s}, {"source", r.rate.source}}},
+      {"run_needs_force", r.guard.needs_force()},
       {"warnings", r.estimate.warnings}};
   fmt::print("{}\n", store::dump_json(report));
 }
 
 void run_check(const CheckOptions& o) {
-  Report r{sweep::load_study(o.study), {}, {}, {}, {}, {}};
+  sweep::InputLimits limits;
+  limits.lifted = o.force;
+  Report r{sweep::load_study(o.study, limits), {}, {}, {}, {}, {}, {}};
   r.estimate = sweep::validate_study(r.study);
   if (!o.database.empty()) r.stored = sweep::read_stored_status(o.database, r.study);
   for (std::size_t k = 0; k < r.study.runs.size(); ++k) {
@@ -174,11 +180,14 @@ void run_check(const CheckOptions& o) {
     r.all.add(run.scene, r.estimate.costs[k]);
     if (status_of(r.stored, run.id) != "done") r.remaining.add(run.scene, r.estimate.costs[k]);
   }
-  r.rate = cost_rate(o.database);
+  r.guard = weigh_runs(r.study, r.estimate, r.stored, o.database);
+  r.rate = r.guard.runs > 0 ? r.guard.rate : cost_rate(o.database);
   if (o.json)
     print_json(r, o);
   else
     print_text(r, o);
+  // `run` refuses a study changed under its stored name with exit 1; so does its dry run.
+  if (r.stored.change) throw CLI::RuntimeError(exit_code::error);
 }
 
 }  // namespace
@@ -193,6 +202,9 @@ void register_check_command(CLI::App& app) {
   cmd->add_option("--db", options->database,
                   "Result store to compare with (opened read-only; never created)");
   cmd->add_flag("--json", options->json, "Print the report as JSON");
+  cmd->add_flag("--force", options->force,
+                "Check a study above the input limits (1000 values an axis, 100000 runs), as "
+                "`run --force` runs it");
   cmd->callback([options] { run_check(*options); });
 }
 

@@ -8,8 +8,12 @@
 
 #include <time.h>
 
+#include <cerrno>
+#include <cmath>
 #include <cstdlib>
 #include <fstream>
+#include <optional>
+#include <stdexcept>
 
 #include "engine/protocol/runner.hpp"
 #include "sweep/cli/bench_scenes.hpp"
@@ -29,6 +33,7 @@ constexpr const char* build_version = "unknown";
 // Enough engine time in done runs to trust their rate over a calibration.
 constexpr double store_rate_min_wall_s = 0.2;
 constexpr double calibration_cpu_s = 0.5;
+constexpr const char* rate_variable = "SANDPILE_DISK_STEPS_PER_S";
 
 std::filesystem::path cache_file() {
   if (const char* xdg = std::getenv("XDG_CACHE_HOME"); xdg && *xdg)
@@ -83,27 +88,54 @@ CostRate store_rate(const std::filesystem::path& database) {
           fmt::format("the drops of {} done run(s) in {}", rate.column_int(2), database.string())};
 }
 
-}  // namespace
+// A rate given by the user must mean one: "3e7x", "inf", "0" or "-5" would bypass the guard.
+std::optional<double> rate_from_environment() {
+  const char* given = std::getenv(rate_variable);
+  if (given == nullptr || *given == '\0') return std::nullopt;
+  char* end = nullptr;
+  errno = 0;
+  const double rate = std::strtod(given, &end);
+  if (end == given || *end != '\0' || errno == ERANGE || !std::isfinite(rate) || rate <= 0)
+    throw std::runtime_error(fmt::format(
+        "{}='{}': expected a finite number of disk-steps per second > 0 (e.g. 2e7); unset it "
+        "to use the store's rate or a calibration",
+        rate_variable, given));
+  return rate;
+}
 
-CostRate cost_rate(const std::filesystem::path& database) {
-  if (const char* given = std::getenv("SANDPILE_DISK_STEPS_PER_S"); given && *given) {
-    const double rate = std::strtod(given, nullptr);
-    if (rate > 0) return {rate, "SANDPILE_DISK_STEPS_PER_S"};
-  }
-  if (CostRate from_store = store_rate(database); from_store.disk_steps_per_s > 0) {
-    return from_store;
-  }
+CostRate calibration_rate() {
   const std::filesystem::path file = cache_file();
   if (const double rate = file.empty() ? 0 : cached_rate(file); rate > 0) {
     return {rate, fmt::format("measured on this build, cached in {}", file.string())};
   }
   const double rate = calibrate();
-  if (!file.empty()) {
-    std::error_code ignored;
-    std::filesystem::create_directories(file.parent_path(), ignored);
-    std::ofstream(file, std::ios::app) << build_version << ' ' << rate << '\n';
+  if (file.empty()) return {rate, "measured on this build just now (no cache folder: HOME unset)"};
+  std::error_code ec;
+  std::filesystem::create_directories(file.parent_path(), ec);
+  std::ofstream cache(file, std::ios::app);
+  cache << build_version << ' ' << rate << '\n';
+  cache.flush();
+  if (!cache)
+    return {rate, fmt::format("measured on this build just now (not cached: {} cannot "
+                              "be written)",
+                              file.string())};
+  return {rate, fmt::format("measured on this build just now, cached in {}", file.string())};
+}
+
+}  // namespace
+
+CostRate cost_rate(const std::filesystem::path& database) {
+  if (const auto given = rate_from_environment()) return {*given, rate_variable};
+  // The lower of the two: a store's runs may have been faster per counted disk-step than the
+  // study at hand (sleeping grains are counted but skipped; another dt or model), and a guard
+  // that leans short lets a 13-day study start as a 6-day one.
+  CostRate calibrated = calibration_rate();
+  if (CostRate from_store = store_rate(database);
+      from_store.disk_steps_per_s > 0 &&
+      from_store.disk_steps_per_s < calibrated.disk_steps_per_s) {
+    return from_store;
   }
-  return {rate, "measured on this build just now"};
+  return calibrated;
 }
 
 WallTime wall_time(double disk_steps_min, double disk_steps_max, const CostRate& rate) {

@@ -16,8 +16,10 @@ struct CostRate {
   std::string source;  // "measured on this build", "3 done runs in results.sqlite", ...
 };
 
-// `database` may be empty or missing. SANDPILE_DISK_STEPS_PER_S, when set to a positive
-// number, is taken as the rate (a cluster whose login node is not its compute node).
+// `database` may be empty or missing. SANDPILE_DISK_STEPS_PER_S, when set, is taken as the
+// rate (a cluster whose login node is not its compute node); it must be a finite number > 0,
+// the whole of its text, or std::runtime_error names it. Otherwise the lower of the store's
+// rate and this build's calibration.
 CostRate cost_rate(const std::filesystem::path& database);
 
 // `run` asks for --force when the runs it would start need at least this much of one core.

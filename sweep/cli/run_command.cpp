@@ -13,7 +13,7 @@
 #include <string>
 
 #include "sweep/cli/commands.hpp"
-#include "sweep/cli/cost_rate.hpp"
+#include "sweep/cli/cost_guard.hpp"
 #include "sweep/cli/exit_codes.hpp"
 #include "sweep/cli/number_checks.hpp"
 #include "sweep/cli/output_path.hpp"
@@ -41,39 +41,30 @@ struct RunOptions {
   bool json = false;  // the summary as one JSON object on stdout
 };
 
-// The runs this command would start (not done; failed ones only with --retry-failed), their
-// estimated time on one core, and the refusal beyond the limit. Reads the store read-only.
+// The runs this command would start, their estimated time on one core (cost_guard.hpp, as
+// `check` weighs them), and the refusal beyond the limit. Reads the store read-only. A study
+// changed under its stored name is refused first, before any estimate is printed.
 void weigh_cost(const sweep::Study& study, const sweep::StudyEstimate& estimate,
                 const RunOptions& o, const store::Shard& shard) {
   const sweep::StoredStatus stored = sweep::read_stored_status(o.db, study);
-  double disk_steps_min = 0, disk_steps_max = 0;
-  std::int64_t runs = 0;
-  for (std::size_t k = 0; k < study.runs.size(); ++k) {
-    if (static_cast<std::int64_t>(k) % shard.count != shard.index) continue;
-    const auto it = stored.status_by_id.find(study.runs[k].id);
-    const std::string status = it == stored.status_by_id.end() ? "new" : it->second;
-    if (status == "done" || (status == "failed" && !o.retry_failed)) continue;
-    disk_steps_min += estimate.costs[k].disk_steps_min;
-    disk_steps_max += estimate.costs[k].disk_steps_max;
-    ++runs;
-  }
-  if (runs == 0) return;
-  const CostRate rate = cost_rate(o.db);
-  const WallTime wall = wall_time(disk_steps_min, disk_steps_max, rate);
+  if (stored.change) throw std::runtime_error(*stored.change);
+  const CostVerdict cost = weigh_runs(study, estimate, stored, o.db, o.retry_failed, shard);
+  if (cost.runs == 0) return;
   if (!o.quiet) {
     fmt::print(stderr,
                "sandpile run: {} run(s) to run, estimated {} to {} of one core ({:.3g} "
                "disk-steps/s, {})\n",
-               runs, scheduler::duration_text(wall.min_s), scheduler::duration_text(wall.max_s),
-               rate.disk_steps_per_s, rate.source);
+               cost.runs, scheduler::duration_text(cost.wall.min_s),
+               scheduler::duration_text(cost.wall.max_s), cost.rate.disk_steps_per_s,
+               cost.rate.source);
   }
-  if (wall.min_s > force_threshold_core_s && !o.force) {
+  if (cost.needs_force() && !o.force) {
     fmt::print(stderr,
                "sandpile run: {}: these runs need at least {} of one core ({:.3g} disk-steps), "
                "more than the {} a run starts without asking; `sandpile check {}` shows each "
                "run's time step and cost. Nothing was written. Run again with --force to start "
                "anyway\n",
-               study.path, scheduler::duration_text(wall.min_s), disk_steps_min,
+               study.path, scheduler::duration_text(cost.wall.min_s), cost.disk_steps_min,
                scheduler::duration_text(force_threshold_core_s), study.path);
     throw CLI::RuntimeError(exit_code::not_confirmed);
   }
@@ -95,7 +86,9 @@ void run(const RunOptions& o) {
 #ifdef SANDPILE_VERSION
   options.code_version = SANDPILE_VERSION;
 #endif
-  const sweep::Study study = sweep::load_study(o.study);
+  sweep::InputLimits limits;
+  limits.lifted = o.force;
+  const sweep::Study study = sweep::load_study(o.study, limits);
   const sweep::StudyEstimate estimate = sweep::validate_study(study);
   for (const std::string& warning : estimate.warnings) {
     fmt::print(stderr, "sandpile run: warning: {}\n", warning);
@@ -155,7 +148,8 @@ void register_run_command(CLI::App& app) {
                   "the study's")
       ->check(integer_at_least(0));
   cmd->add_flag("--force", o->force,
-                "Start even when the estimated cost is over a week of one core");
+                "Start even when the estimated cost is over a week of one core, or the study "
+                "is above the input limits (1000 values an axis, 100000 runs)");
   cmd->add_flag("--quiet,-q", o->quiet, "No progress or summary on stderr");
   cmd->add_option("--progress-every", o->progress_every_s,
                   "Seconds between progress lines when stderr is not a terminal")
