@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "engine/measure/drop_measurement.hpp"
+#include "engine/parallel/worker_team.hpp"
 #include "engine/protocol/grow_pile.hpp"
 #include "engine/protocol/runner.hpp"
 #include "sweep/cli/bench_scenes.hpp"
@@ -18,6 +19,8 @@
 namespace sandpile::cli {
 
 namespace {
+
+constexpr std::int64_t max_bench_disks = 1'000'000;
 
 struct BenchOptions {
   std::vector<std::int64_t> disks{1000, 5000, 20000};
@@ -122,7 +125,10 @@ void print(const std::vector<BenchRow>& rows, const BenchOptions& o) {
 void register_bench_command(CLI::App& app) {
   auto o = std::make_shared<BenchOptions>();
   auto* cmd = app.add_subcommand("bench", "Disk-steps per second on the fixed benchmark scenes");
-  cmd->add_option("--disks", o->disks, "Disk counts of the box scene")->check(integer_at_least(1));
+  // Bounded so that a typo of a few zeros is refused, not met as std::bad_alloc: a million
+  // disks is fifty times the largest default and well inside a laptop's memory.
+  cmd->add_option("--disks", o->disks, "Disk counts of the box scene")
+      ->check(integer_in_range(1, max_bench_disks));
   cmd->add_option("--steps", o->steps, "Steps of run 1 (release, fall, settle)")
       ->check(integer_at_least(1));
   cmd->add_option("--steps2", o->steps2, "Steps of run 2 (settled bed); 0 skips it")
@@ -137,7 +143,7 @@ void register_bench_command(CLI::App& app) {
   cmd->add_flag("--no-heap", o->skip_heap, "Skip the composite heap scene");
   cmd->add_option("--threads", o->threads,
                   "Threads inside each scene's pile (results the same whatever the count)")
-      ->check(integer_at_least(1));
+      ->check(integer_in_range(1, WorkerTeam::max_threads));
   cmd->add_flag("--json", o->json, "JSON output");
   auto* sleeping =
       cmd->add_option("--sleeping", o->sleeping.grains,

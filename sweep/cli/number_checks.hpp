@@ -6,19 +6,48 @@
 #include <fmt/format.h>
 
 #include <CLI/CLI.hpp>
+#include <charconv>
 #include <cmath>
 #include <cstdint>
+#include <optional>
 #include <string>
+#include <system_error>
 
 namespace sandpile::cli {
+
+// [drop] grains of a scene file (engine/scene/scene_file.cpp): --grains holds to it too.
+inline constexpr std::int64_t max_drop_grains = 100'000'000;
+
+// The whole text as a decimal integer; nullopt for anything else, and for a value beyond
+// int64 (strtoll would clamp 99999999999999999999 to 9223372036854775807 and go on).
+inline std::optional<std::int64_t> parse_integer(const std::string& text) {
+  std::int64_t value = 0;
+  const char* begin = text.data();
+  const char* end = begin + text.size();
+  if (begin != end && *begin == '+') ++begin;
+  const auto [stop, error] = std::from_chars(begin, end, value);
+  if (error != std::errc() || stop != end) return std::nullopt;
+  return value;
+}
+
+// An integer in [lo, hi]: "--grains: an integer from 1 to 100000000, got 200000000".
+inline CLI::Validator integer_in_range(std::int64_t lo, std::int64_t hi) {
+  return CLI::Validator(
+      [lo, hi](std::string& text) -> std::string {
+        const auto value = parse_integer(text);
+        if (!value || *value < lo || *value > hi)
+          return fmt::format("an integer from {} to {}, got {}", lo, hi, text);
+        return {};
+      },
+      fmt::format("INT in [{} - {}]", lo, hi));
+}
 
 // An integer ≥ lo: "--grains: an integer ≥ 1, got -3".
 inline CLI::Validator integer_at_least(std::int64_t lo) {
   return CLI::Validator(
       [lo](std::string& text) -> std::string {
-        std::int64_t value = 0;
-        if (!CLI::detail::lexical_cast(text, value) || value < lo)
-          return fmt::format("an integer ≥ {}, got {}", lo, text);
+        const auto value = parse_integer(text);
+        if (!value || *value < lo) return fmt::format("an integer ≥ {}, got {}", lo, text);
         return {};
       },
       fmt::format("INT>={}", lo));

@@ -4,6 +4,7 @@ add_library(sandpile_study STATIC
   derived_rules.cpp
   expand_runs.cpp
   run_identity.cpp
+  scene_timing.cpp
   sha256.cpp
   study_check.cpp
   study_file.cpp

@@ -11,6 +11,7 @@
 #include "sweep/store/schema.hpp"
 #include "sweep/store/statement.hpp"
 #include "sweep/store/stored_study.hpp"
+#include "sweep/study/scene_timing.hpp"
 #include "sweep/study/study_identity.hpp"
 
 namespace sandpile::sweep {
@@ -65,6 +66,15 @@ RunCost estimate_cost(const SceneConfig& scene) {
   return cost;
 }
 
+namespace {
+
+// "study.toml, run 1a2b3c4d5e6f (L/r = 4, seed 1)": where a study's scene is wrong.
+std::string run_source(const Study& study, const RunPlan& run) {
+  return fmt::format("{}, run {} ({})", study.path, run.id.substr(0, 12), run.label);
+}
+
+}  // namespace
+
 StudyEstimate validate_study(const Study& study) {
   StudyEstimate estimate;
   constexpr int shown_warnings = 3;  // a study of a thousand runs needs no thousand lines
@@ -72,6 +82,7 @@ StudyEstimate validate_study(const Study& study) {
   for (const RunPlan& run : study.runs) {
     estimate.costs.push_back(estimate_cost(run.scene));
     const double dt = estimate.costs.back().dt_s;
+    check_scene_timing(run.scene, dt, run_source(study, run));
     if (dt < smallest_sensible_dt_s && ++tiny_steps > shown_warnings) continue;
     if (dt < smallest_sensible_dt_s) {
       estimate.warnings.push_back(fmt::format(
