@@ -34,9 +34,25 @@ struct Study {
   std::vector<RunPlan> runs;                 // in a deterministic order
 };
 
+// What a study may ask for before it is refused with a clear error, so that a typo or a
+// generated file cannot exhaust the machine first: a 10^6-value axis once took 1.4 GB and over a
+// minute of `check` to say nothing. Files are refused above max_file_bytes and unless they
+// are regular files, always; `lifted` (--force) lifts the counts.
+struct InputLimits {
+  std::uintmax_t max_file_bytes = 1u << 20;  // 1 MiB, study and base scene files alike
+  std::size_t max_axis_values = 1000;        // values of one [sweep] axis
+  std::int64_t max_runs = 100'000;           // runs of the whole study
+  bool lifted = false;
+};
+
 // Parses, validates and expands a study file. Throws SceneError naming file, line, key and
 // what was expected; nothing is run or written.
-Study load_study(const std::string& path);
-Study load_study_text(std::string_view text, const std::string& source);
+Study load_study(const std::string& path, const InputLimits& limits = {});
+Study load_study_text(std::string_view text, const std::string& source,
+                      const InputLimits& limits = {});
+
+// The text of a study or scene file: SceneError naming the file and the reason (the system's,
+// or the limit) for a missing, unreadable, oversized or non-regular file, before reading it.
+std::string read_input_file(const std::string& path, const InputLimits& limits = {});
 
 }  // namespace sandpile::sweep

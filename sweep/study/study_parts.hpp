@@ -39,7 +39,10 @@ struct DerivedRules {
 
 // `base` is the base scene table; every axis value and every set is applied to a copy of it
 // and parsed, so that a key or value the scene does not take is reported at the sweep.
-SweepPlan read_sweep(const toml::table* sweep, const toml::table& base, const std::string& source);
+// The counts of `limits` are checked before the values are: an axis, or a grid's product,
+// beyond them is refused without building it.
+SweepPlan read_sweep(const toml::table* sweep, const toml::table& base, const std::string& source,
+                     const InputLimits& limits);
 DerivedRules read_derived(const toml::table* derived, const std::string& source);
 
 // Sets key section.key of a scene table to a copy of value, creating the section if needed.

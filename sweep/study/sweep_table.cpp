@@ -90,7 +90,8 @@ void check_against_scene(const ParameterSet& set, const toml::table& base,
   }
 }
 
-std::vector<std::uint64_t> read_seeds(const toml::node& n, const std::string& source) {
+std::vector<std::uint64_t> read_seeds(const toml::node& n, const std::string& source,
+                                      const InputLimits& limits) {
   constexpr auto max_seed = std::numeric_limits<std::int64_t>::max();
   std::vector<std::uint64_t> seeds;
   if (const auto* a = n.as_array()) {
@@ -105,6 +106,10 @@ std::vector<std::uint64_t> read_seeds(const toml::node& n, const std::string& so
     TableReader r(*t, "sweep.seeds", source);
     const auto count = r.integer("count", 1, 10'000'000);
     if (!count) r.fail("count", "the number of seeds, an integer ≥ 1");
+    if (!limits.lifted && *count > limits.max_runs)
+      r.fail("count", fmt::format("at most {} seeds, as a study has at most {} runs (--force "
+                                  "lifts the limit); got {}",
+                                  limits.max_runs, limits.max_runs, *count));
     const auto first = r.integer("base", 0, max_seed).value_or(1);
     r.finish();
     if (first > max_seed - (*count - 1)) r.fail("base", "base + count - 1 within a 64-bit seed");
@@ -124,11 +129,12 @@ std::vector<std::uint64_t> read_seeds(const toml::node& n, const std::string& so
 
 std::vector<ParameterSet> read_axes(const std::map<std::string, const toml::node*>& axes,
                                     const std::string& mode, const toml::table& base,
-                                    const std::string& source);
+                                    const std::string& source, const InputLimits& limits);
 
 }  // namespace
 
-SweepPlan read_sweep(const toml::table* sweep, const toml::table& base, const std::string& source) {
+SweepPlan read_sweep(const toml::table* sweep, const toml::table& base, const std::string& source,
+                     const InputLimits& limits) {
   SweepPlan plan;
   if (!sweep) {
     plan.sets.emplace_back();  // the base scene alone
@@ -136,7 +142,7 @@ SweepPlan read_sweep(const toml::table* sweep, const toml::table& base, const st
   }
   TableReader reader(*sweep, "sweep", source);
   const auto mode = reader.string("mode", {"grid", "zip", "list"}).value_or("grid");
-  if (const auto* seeds = sweep->get("seeds")) plan.seeds = read_seeds(*seeds, source);
+  if (const auto* seeds = sweep->get("seeds")) plan.seeds = read_seeds(*seeds, source, limits);
 
   std::map<std::string, const toml::node*> axes;
   flatten(*sweep, "", "sweep", {"mode", "seeds", "set"}, source, axes);
@@ -147,7 +153,7 @@ SweepPlan read_sweep(const toml::table* sweep, const toml::table& base, const st
                        fmt::format("no [[sweep.set]] in mode \"{}\" (explicit sets need mode = "
                                    "\"list\")",
                                    mode));
-    plan.sets = read_axes(axes, mode, base, source);
+    plan.sets = read_axes(axes, mode, base, source, limits);
     return plan;
   }
   if (!axes.empty())
@@ -157,6 +163,10 @@ SweepPlan read_sweep(const toml::table* sweep, const toml::table& base, const st
   if (!list || list->empty() || !list->is_array_of_tables())
     throw SceneError(source, sets ? line_of(*sets) : reader.line_of("mode"), "sweep.set",
                      "one or more [[sweep.set]] tables in mode \"list\"");
+  if (!limits.lifted && list->size() > static_cast<std::size_t>(limits.max_runs))
+    throw SceneError(source, line_of(*sets), "sweep.set",
+                     fmt::format("at most {} sets (--force lifts the limit); got {}",
+                                 limits.max_runs, list->size()));
   for (std::size_t i = 0; i < list->size(); ++i) {
     const auto& table = *(*list)[i].as_table();
     const auto origin = fmt::format("sweep.set[{}]", i);
@@ -177,9 +187,35 @@ SweepPlan read_sweep(const toml::table* sweep, const toml::table& base, const st
 
 namespace {
 
+// Before any value is checked against the scene (the slow part, a scene parse per value): no
+// axis above limits.max_axis_values, and no grid whose product exceeds limits.max_runs.
+void check_axis_counts(const std::map<std::string, const toml::node*>& axes,
+                       const std::string& mode, const std::string& source,
+                       const InputLimits& limits) {
+  if (limits.lifted) return;
+  double product = 1;
+  for (const auto& [name, node] : axes) {
+    const auto* a = node->as_array();
+    if (!a) continue;
+    if (a->size() > limits.max_axis_values)
+      throw SceneError(source, line_of(*node), "sweep." + name,
+                       fmt::format("at most {} values on one axis (--force lifts the limit); got "
+                                   "{}",
+                                   limits.max_axis_values, a->size()));
+    product = mode == "zip" ? std::max(product, static_cast<double>(a->size()))
+                            : product * static_cast<double>(a->size());
+  }
+  if (product > static_cast<double>(limits.max_runs))
+    throw SceneError(source, line_of(*axes.begin()->second), "sweep",
+                     fmt::format("at most {} runs in a study (--force lifts the limit); these "
+                                 "axes make {:.0f} parameter sets",
+                                 limits.max_runs, product));
+}
+
 std::vector<ParameterSet> read_axes(const std::map<std::string, const toml::node*>& axes,
                                     const std::string& mode, const toml::table& base,
-                                    const std::string& source) {
+                                    const std::string& source, const InputLimits& limits) {
+  check_axis_counts(axes, mode, source, limits);
   std::vector<std::vector<Override>> values;  // per axis, in key order
   for (const auto& [name, node] : axes) {
     const auto origin = "sweep." + name;
