@@ -2,7 +2,11 @@
 
 #include <fmt/format.h>
 
+#include <stdlib.h>
+
+#include <cerrno>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -10,12 +14,31 @@
 
 namespace sandpile::cli {
 
+namespace {
+
+struct PrivateFolder {
+  std::string path;
+  ~PrivateFolder() {
+    std::error_code ignored;
+    std::filesystem::remove_all(path, ignored);
+  }
+};
+
+}  // namespace
+
 LammpsRates run_lammps_peer(const std::string& script, std::int64_t disks, std::int64_t steps,
                             std::int64_t steps2) {
   namespace fs = std::filesystem;
   if (!fs::exists(script))
     throw std::runtime_error(fmt::format("LAMMPS runner '{}' not found", script));
-  const auto out = fs::temp_directory_path() / fmt::format("sandpile_lammps_{}.txt", disks);
+  // A folder of this benchmark's own (mkdtemp): two benchmarks at once once wrote and read one
+  // fixed file name.
+  std::string folder = (fs::temp_directory_path() / "sandpile_lammps_XXXXXX").string();
+  if (::mkdtemp(folder.data()) == nullptr)
+    throw std::runtime_error(
+        fmt::format("cannot make a temporary folder {}: {}", folder, std::strerror(errno)));
+  const PrivateFolder cleanup{folder};
+  const auto out = fs::path(folder) / fmt::format("rates_{}.txt", disks);
   // The runner needs K2 > 0 to time the settled bed; 1 step is effectively none.
   const auto cmd = fmt::format("OUT_FILE='{}' K={} K2={} bash '{}' {} > /dev/null 2>&1",
                                out.string(), steps, steps2 > 0 ? steps2 : 1, script, disks);
@@ -36,7 +59,6 @@ LammpsRates run_lammps_peer(const std::string& script, std::int64_t disks, std::
       if (run == "run2") r.run2 = rate;
     }
   }
-  fs::remove(out);
   if (r.run1 <= 0)
     throw std::runtime_error(fmt::format("could not read LAMMPS rates from {}", out.string()));
   return r;

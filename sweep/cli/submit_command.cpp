@@ -10,6 +10,7 @@
 #include <filesystem>
 #include <fstream>
 #include <memory>
+#include <regex>
 #include <set>
 #include <string>
 #include <vector>
@@ -29,6 +30,19 @@ namespace {
 
 // Slurm's default MaxArraySize is 1001.
 constexpr std::int64_t max_default_shards = 1000;
+
+// sbatch --time's forms: M, M:S, H:M:S, D-H, D-H:M, D-H:M:S. Checked here, since a typo
+// would otherwise surface only in the sbatch call (or be taken by a Slurm that reads it oddly).
+CLI::Validator slurm_time() {
+  return CLI::Validator(
+      [](std::string& text) -> std::string {
+        static const std::regex form(R"(^(\d+(:\d{1,2}){0,2}|\d+-\d{1,2}(:\d{1,2}){0,2})$)");
+        if (std::regex_match(text, form)) return {};
+        return fmt::format("a Slurm time limit (M, M:S, H:M:S, D-H, D-H:M or D-H:M:S), got {}",
+                           text);
+      },
+      "TIME");
+}
 
 struct SubmitOptions {
   std::string study, db;
@@ -259,7 +273,8 @@ void register_submit_command(CLI::App& app) {
                                    "--cpus-per-task, at most 1000)"))
       ->check(CLI::Range(std::int64_t{1}, std::int64_t{1000000}));
   cmd->add_option("--time", o->resources.time,
-                  "Time limit of each task (sbatch --time: minutes, h:mm:ss, d-hh:mm)");
+                  "Time limit of each task (sbatch --time: minutes, h:mm:ss, d-hh:mm)")
+      ->check(slurm_time());
   cmd->add_option("--cpus-per-task", o->resources.cpus_per_task,
                   "Cores per task; its worker threads")
       ->check(CLI::Range(1, 4096));

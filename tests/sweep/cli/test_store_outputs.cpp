@@ -68,11 +68,11 @@ TEST(StoreOutputs, RunAndStatusSummariseAsJson) {
 }
 
 // A study name with what JSON must escape, and a letter beyond ASCII, comes back unchanged from
-// every JSON output that names it.
+// every JSON output that names it (control characters are refused in study names).
 TEST(StoreOutputs, JsonCarriesAStudyNameThatNeedsEscapingUnchanged) {
   const auto dir = test_dir();
-  const std::string name = R"(pile \"A\" \\ 2\nÅngström)";  // as TOML text
-  const std::string expected = "pile \"A\" \\ 2\nÅngström";
+  const std::string name = R"(pile \"A\" \\ 2 Ångström)";  // as TOML text
+  const std::string expected = "pile \"A\" \\ 2 Ångström";
   std::string study = tiny_study("x");
   study.replace(study.find("\"x\""), 3, "\"" + name + "\"");
   write_file(dir / "odd.toml", study);
