@@ -186,10 +186,11 @@ TEST_F(StoreSafety, CheckAndRunPrintAWallTimeEstimate) {
   const ProcessResult r = run(ten);
   EXPECT_EQ(r.exit_code, 0) << r.output;
   EXPECT_TRUE(has(r, "6 run(s) to run, estimated ")) << r.output;
-  // With runs done, the rate comes from them.
+  // With runs done, the rate is the lower of theirs and the calibration's (cost_guard.hpp).
   const auto more = write_file(dir / "more.toml", small_study_text("more", "", 11));
   const ProcessResult from_store = sandpile({"check", more.string(), "--db", db.string()});
-  EXPECT_TRUE(has(from_store, "done run(s) in")) << from_store.output;
+  EXPECT_TRUE(has(from_store, "done run(s) in") || has(from_store, "measured on this build"))
+      << from_store.output;
 }
 
 }  // namespace
