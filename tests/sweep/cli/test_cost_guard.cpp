@@ -38,7 +38,9 @@ TEST(CostGuard, CheckAndRunWeighAlike) {
   const auto dir = test_dir();
   write_file(dir / "tiny.toml", tiny_study("tiny", 2));
   ASSERT_EQ(run_in(dir, "run tiny.toml --db r.sqlite -q").status, 0);
+  // Six grains at dt = 7e-14 s: about three weeks of one core.
   std::string absurd = tiny_study("absurd", 2) + "[material]\ngamma = 1e12\n";
+  absurd.replace(absurd.find("grains = 2"), 10, "grains = 6");
   write_file(dir / "absurd.toml", absurd);
   const std::string bytes = read_file(dir / "r.sqlite");
 

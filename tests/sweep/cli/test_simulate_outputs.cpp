@@ -56,7 +56,7 @@ TEST(SimulateOutputs, ANegativeGrainCountGetsItsRangeNotDblMax) {
   const auto dir = test_dir();
   const Ran r = run_in(dir, "simulate " + two_disks + " --grains -3");
   EXPECT_NE(r.status, 0);
-  EXPECT_NE(r.err.find("an integer ≥ 1, got -3"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("an integer from 1 to 100000000, got -3"), std::string::npos) << r.err;
   EXPECT_EQ(r.err.find("1797693134862315"), std::string::npos) << r.err;
   EXPECT_LT(r.err.size(), 300u) << r.err;
 }

@@ -68,9 +68,10 @@ TEST_F(StoreSafety, AnEditedStudyUnderAStoredNameIsRefusedSayingWhatChanged) {
   EXPECT_TRUE(has(refused, "drop.grains 4 → 5")) << refused.output;
   EXPECT_TRUE(has(refused, "sandpile forget")) << refused.output;
   EXPECT_EQ(file_bytes(db), bytes);
-  // check says the same, and a comment-only edit is the same study.
+  // check says the same, with run's exit status (issue 35), and a comment-only edit is the
+  // same study.
   const ProcessResult check = sandpile({"check", edited.string(), "--db", db.string()});
-  EXPECT_EQ(check.exit_code, 0) << check.output;
+  EXPECT_EQ(check.exit_code, 1) << check.output;
   EXPECT_TRUE(has(check, "would refuse")) << check.output;
   const auto commented =
       write_file(dir / "commented.toml", "# a new comment\n" + small_study_text("small", "", 4));
