@@ -11,6 +11,9 @@ add_library(sandpile_cli STATIC
   cli/simulate_outputs.cpp
   cli/drop_progress_line.cpp
   cli/output_path.cpp
+  cli/output_file.cpp
+  cli/output_guard.cpp
+  cli/finish_command.cpp
   cli/summary_json.cpp
   cli/bench_command.cpp
   cli/bench_sleeping.cpp

@@ -4,7 +4,7 @@
 set(cli ${PROJECT_SOURCE_DIR}/sweep/cli)
 add_executable(sandpile main.cpp ${cli}/check_command.cpp ${cli}/run_command.cpp
   ${cli}/store_commands.cpp ${cli}/drops_so_far.cpp ${cli}/forget_command.cpp ${cli}/cost_rate.cpp
-  ${cli}/unexpected_arguments.cpp ${cli}/submit_command.cpp)
+  ${cli}/cost_guard.cpp ${cli}/unexpected_arguments.cpp ${cli}/submit_command.cpp)
 find_package(nlohmann_json REQUIRED)
 target_link_libraries(sandpile PRIVATE sandpile_cli sandpile_study sandpile_scheduler sandpile_store
   nlohmann_json::nlohmann_json sandpile_warnings)

@@ -68,9 +68,10 @@ TEST_F(StoreSafety, AnEditedStudyUnderAStoredNameIsRefusedSayingWhatChanged) {
   EXPECT_TRUE(has(refused, "drop.grains 4 → 5")) << refused.output;
   EXPECT_TRUE(has(refused, "sandpile forget")) << refused.output;
   EXPECT_EQ(file_bytes(db), bytes);
-  // check says the same, and a comment-only edit is the same study.
+  // check says the same, with run's exit status (issue 35), and a comment-only edit is the
+  // same study.
   const ProcessResult check = sandpile({"check", edited.string(), "--db", db.string()});
-  EXPECT_EQ(check.exit_code, 0) << check.output;
+  EXPECT_EQ(check.exit_code, 1) << check.output;
   EXPECT_TRUE(has(check, "would refuse")) << check.output;
   const auto commented =
       write_file(dir / "commented.toml", "# a new comment\n" + small_study_text("small", "", 4));
@@ -235,10 +236,11 @@ TEST_F(StoreSafety, CheckAndRunPrintAWallTimeEstimate) {
   const ProcessResult r = run(ten);
   EXPECT_EQ(r.exit_code, 0) << r.output;
   EXPECT_TRUE(has(r, "6 run(s) to run, estimated ")) << r.output;
-  // With runs done, the rate comes from them.
+  // With runs done, the rate is the lower of theirs and the calibration's (cost_guard.hpp).
   const auto more = write_file(dir / "more.toml", small_study_text("more", "", 11));
   const ProcessResult from_store = sandpile({"check", more.string(), "--db", db.string()});
-  EXPECT_TRUE(has(from_store, "done run(s) in")) << from_store.output;
+  EXPECT_TRUE(has(from_store, "done run(s) in") || has(from_store, "measured on this build"))
+      << from_store.output;
 }
 
 }  // namespace
