@@ -260,9 +260,11 @@ TEST(Reproduce, MediumVerdictsFromTheCommittedStore) {
   const std::string size = row("Φ(N = 300) − Φ(N = 1100), composite grains");
   EXPECT_NE(size.find("3.22 ± 0.96°, 95 % [0.55, 5.88]"), std::string::npos) << size;
   EXPECT_NE(size.find("| undetermined |"), std::string::npos) << size;
-  // The issue's [−0.12, 5.01] is the same interval: its lower end is −0.1251.
+  // Round grains at the step of friction revision 2 (studies/paper/why/README.md): before the
+  // mend the same piles gave 2.44 ± 0.92°, [−0.13, 5.01], the flattening of a friction that
+  // chattered; now they hardly flatten from 200 to 400 grains.
   const std::string round = row("Φ, round grains with friction, N = 200 and 400");
-  EXPECT_NE(round.find("2.44 ± 0.92°, 95 % [-0.13, 5.01]"), std::string::npos) << round;
+  EXPECT_NE(round.find("0.61 ± 0.70°, 95 % [-1.32, 2.55]"), std::string::npos) << round;
   EXPECT_NE(round.find("| undetermined |"), std::string::npos) << round;
   // Over both branches the line is rejected by F(7, 36) = 4.06, p = 0.002: its slope is not
   // meaningful; on the lower branch p = 0.012 leaves the line undetermined.
