@@ -16,6 +16,7 @@ add_library(sandpile_reproduce STATIC
   study_runner.cpp
   why_integrator.cpp
   why_round.cpp
+  follow_up_source.cpp
 )
 target_link_libraries(sandpile_reproduce
   PUBLIC sandpile_analysis_db sandpile_study sandpile_scheduler sandpile_store sandpile_render

@@ -8,10 +8,10 @@
 
 #include "analysis/db/sleeping_comparison.hpp"
 #include "analysis/reproduce/figure_sections.hpp"
+#include "analysis/reproduce/follow_up_source.hpp"
 #include "analysis/reproduce/pile_size_effect.hpp"
 #include "analysis/seeds_to_decide.hpp"
 #include "analysis/two_sample.hpp"
-#include "engine/scene/scene_error.hpp"
 #include "sweep/study/study.hpp"
 
 namespace sandpile::reproduce {
@@ -56,16 +56,6 @@ double spread_of(const std::vector<double>& values) {
   return analysis::sample_of(values).sd;
 }
 
-FollowUpSection not_there(const FollowUpStudy& study, std::size_t planned, const std::string& why) {
-  FollowUpSection s;
-  s.id = study.id;
-  s.heading = std::string(study.title);
-  s.planned = planned;
-  s.body = fmt::format("Study `studies/paper/why/{}.toml`, store `{}`: {}.\n", study.key,
-                       follow_up_store_name(study), why);
-  return s;
-}
-
 }  // namespace
 
 IntegratorDecision decide_integrator(const std::optional<analysis::PairedDifference>& phi,
@@ -95,12 +85,9 @@ IntegratorDecision decide_integrator(const std::optional<analysis::PairedDiffere
 }
 
 FollowUpSection reproduce_why_integrator(const FollowUpContext& ctx, const FollowUpStudy& study) {
-  sweep::Study plan;
-  try {
-    plan = sweep::load_study(follow_up_study_file(ctx.studies_dir, study).string());
-  } catch (const SceneError& e) {
-    return not_there(study, 0, fmt::format("the study file cannot be read ({})", e.what()));
-  }
+  auto opened = open_follow_up(ctx, study);
+  if (auto* unavailable = std::get_if<FollowUpSection>(&opened)) return std::move(*unavailable);
+  auto& [plan, reader] = std::get<FollowUpSource>(opened);
   // The planned runs of this build: a run of another model version has another id.
   std::map<std::string, std::pair<Arm, std::int64_t>> planned;
   std::map<std::int64_t, int> arms_of_seed;
@@ -110,14 +97,6 @@ FollowUpSection reproduce_why_integrator(const FollowUpContext& ctx, const Follo
   }
   std::size_t pairs_planned = 0;
   for (const auto& [seed, arms] : arms_of_seed) pairs_planned += arms == 2;
-  const auto store = follow_up_store(ctx.why_dir, study);
-  if (!std::filesystem::exists(store))
-    return not_there(study, plan.runs.size(),
-                     fmt::format("the store is not in the repository yet, so none of its {} runs "
-                                 "is reported",
-                                 plan.runs.size()));
-  auto reader = analysis::db::ResultsReader::open(store);
-  if (!reader) return not_there(study, plan.runs.size(), reader.error().message);
   auto rows = reader->select_runs({plan.name, {}});
   std::vector<analysis::db::RunRow> done;
   if (rows)

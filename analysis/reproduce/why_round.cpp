@@ -8,11 +8,9 @@
 
 #include <fmt/format.h>
 
-#include "analysis/db/results_reader.hpp"
 #include "analysis/few_seeds.hpp"
+#include "analysis/reproduce/follow_up_source.hpp"
 #include "analysis/reproduce/report_parts.hpp"
-#include "engine/scene/scene_error.hpp"
-#include "sweep/study/study.hpp"
 
 namespace sandpile::reproduce {
 namespace {
@@ -41,36 +39,14 @@ std::vector<Window> windows_of(const std::vector<double>& slope,
   return out;
 }
 
-FollowUpSection empty_section(const FollowUpStudy& study, std::size_t planned,
-                              const std::string& why) {
-  FollowUpSection s;
-  s.id = study.id;
-  s.heading = std::string(study.title);
-  s.planned = planned;
-  s.body = fmt::format("Study `studies/paper/why/{}.toml`, store `{}`: {}.\n", study.key,
-                       follow_up_store_name(study), why);
-  return s;
-}
-
 }  // namespace
 
 FollowUpSection reproduce_why_round(const FollowUpContext& ctx, const FollowUpStudy& study) {
-  sweep::Study plan;
-  try {
-    plan = sweep::load_study(follow_up_study_file(ctx.studies_dir, study).string());
-  } catch (const SceneError& e) {
-    return empty_section(study, 0, fmt::format("the study file cannot be read ({})", e.what()));
-  }
+  auto opened = open_follow_up(ctx, study);
+  if (auto* unavailable = std::get_if<FollowUpSection>(&opened)) return std::move(*unavailable);
+  auto& [plan, reader] = std::get<FollowUpSource>(opened);
   std::map<std::string, std::int64_t> planned;  // this build's ids: another version's differ
   for (const auto& r : plan.runs) planned[r.id] = static_cast<std::int64_t>(r.seed);
-  const auto store = follow_up_store(ctx.why_dir, study);
-  if (!std::filesystem::exists(store))
-    return empty_section(study, plan.runs.size(),
-                         fmt::format("the store is not in the repository yet, so none of its {} "
-                                     "runs is reported",
-                                     plan.runs.size()));
-  auto reader = analysis::db::ResultsReader::open(store);
-  if (!reader) return empty_section(study, plan.runs.size(), reader.error().message);
   auto rows = reader->select_runs({plan.name, {}});
 
   std::map<std::int64_t, std::vector<Window>> by_seed;
