@@ -10,9 +10,9 @@
 #include <filesystem>
 #include <fstream>
 #include <memory>
-#include <regex>
 #include <set>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "sweep/cli/commands.hpp"
@@ -33,11 +33,32 @@ constexpr std::int64_t max_default_shards = 1000;
 
 // sbatch --time's forms: M, M:S, H:M:S, D-H, D-H:M, D-H:M:S. Checked here, since a typo
 // would otherwise surface only in the sbatch call (or be taken by a Slurm that reads it oddly).
+// Without <regex>: GCC 12's std::regex trips -Werror=maybe-uninitialized in the sanitizer build.
+bool is_slurm_time(std::string_view text) {
+  auto digits = [](std::string_view part, std::size_t most) {
+    return !part.empty() && part.size() <= most &&
+           std::all_of(part.begin(), part.end(), [](char c) { return c >= '0' && c <= '9'; });
+  };
+  // Up to three fields split by ':', the first of `first_most` digits, the others of 1–2.
+  auto fields = [&](std::string_view clock, std::size_t first_most) {
+    for (int k = 0; k < 3; ++k) {
+      const auto colon = clock.find(':');
+      if (!digits(clock.substr(0, colon), k == 0 ? first_most : 2)) return false;
+      if (colon == std::string_view::npos) return true;
+      clock.remove_prefix(colon + 1);
+    }
+    return false;
+  };
+  constexpr std::size_t any = std::string_view::npos;
+  const auto dash = text.find('-');
+  if (dash == std::string_view::npos) return fields(text, any);
+  return digits(text.substr(0, dash), any) && fields(text.substr(dash + 1), 2);
+}
+
 CLI::Validator slurm_time() {
   return CLI::Validator(
       [](std::string& text) -> std::string {
-        static const std::regex form(R"(^(\d+(:\d{1,2}){0,2}|\d+-\d{1,2}(:\d{1,2}){0,2})$)");
-        if (std::regex_match(text, form)) return {};
+        if (is_slurm_time(text)) return {};
         return fmt::format("a Slurm time limit (M, M:S, H:M:S, D-H, D-H:M or D-H:M:S), got {}",
                            text);
       },

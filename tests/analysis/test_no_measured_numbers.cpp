@@ -4,12 +4,13 @@
 // measurement of ours: the paper's printed values, the experiments it cites, section numbers of
 // SPEC, statistical levels, and gnuplot's styling. A measured number typed into a sentence
 // ("21.2 ± 0.4° over three seeds") fails this test, naming file and line.
+#include <cctype>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
-#include <regex>
 #include <set>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -63,14 +64,50 @@ std::vector<std::pair<int, std::string>> string_literals(const std::string& src)
   return out;
 }
 
-// Decimal numbers, and integers followed by a degree sign, outside fmt replacement fields.
-std::vector<std::string> numbers_in(std::string text) {
-  text = std::regex_replace(text, std::regex(R"(\{[^}]*\})"), " ");
-  static const std::regex number(R"((^|[^\w.])(\d+\.\d+|\d+(?=\s?°)))");
+// Decimal numbers, and integers followed by a degree sign, outside fmt replacement fields; a
+// number glued to a letter, a digit or a point (a name, a version) is not one. Scanned by hand:
+// GCC 12's std::regex trips -Werror=maybe-uninitialized in the sanitizer build.
+std::vector<std::string> numbers_in(const std::string& literal) {
+  std::string text;
+  for (std::size_t i = 0; i < literal.size(); ++i) {
+    if (literal[i] != '{') {
+      text += literal[i];
+      continue;
+    }
+    const auto close = literal.find('}', i);
+    if (close == std::string::npos) {
+      text += literal.substr(i);
+      break;
+    }
+    text += ' ';
+    i = close;
+  }
+  auto digit = [&](std::size_t k) { return k < text.size() && text[k] >= '0' && text[k] <= '9'; };
+  auto glued = [&](std::size_t k) {
+    const auto c = static_cast<unsigned char>(text[k]);
+    return std::isalnum(c) || c == '_' || c == '.';
+  };
   std::vector<std::string> found;
-  for (auto it = std::sregex_iterator(text.begin(), text.end(), number);
-       it != std::sregex_iterator(); ++it)
-    found.push_back((*it)[2]);
+  for (std::size_t i = 0; i < text.size();) {
+    if (!digit(i) || (i > 0 && glued(i - 1))) {
+      ++i;
+      continue;
+    }
+    std::size_t end = i;
+    while (digit(end)) ++end;
+    if (end < text.size() && text[end] == '.' && digit(end + 1)) {
+      std::size_t frac = end + 1;
+      while (digit(frac)) ++frac;
+      found.push_back(text.substr(i, frac - i));
+      i = frac;
+      continue;
+    }
+    std::size_t after = end;
+    if (after < text.size() && std::isspace(static_cast<unsigned char>(text[after]))) ++after;
+    if (text.compare(after, std::string_view("°").size(), "°") == 0)
+      found.push_back(text.substr(i, end - i));
+    i = end;
+  }
   return found;
 }
 
