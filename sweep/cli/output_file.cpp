@@ -122,6 +122,16 @@ OutputFile::OutputFile(const std::string& path, Kind kind) : path_(path) {
   target_ = resolved_target(path);
   mode_t mode = 0666;  // less the umask, as for any new file
   if (struct stat existing{}; ::stat(target_.c_str(), &existing) == 0) {
+    if ((S_ISCHR(existing.st_mode) || S_ISFIFO(existing.st_mode)) && kind == Kind::stream) {
+      // A device or pipe (-o /dev/null, a named pipe) holds no file to lose: written in place.
+      const int fd = ::open(target_.c_str(), O_WRONLY | O_CLOEXEC);
+      if (fd < 0 || (file_ = ::fdopen(fd, "wb")) == nullptr) {
+        const std::string reason = std::strerror(errno);
+        if (fd >= 0) ::close(fd);
+        throw std::runtime_error(fmt::format("cannot write '{}': {}", path, reason));
+      }
+      return;
+    }
     if (!S_ISREG(existing.st_mode))
       throw std::runtime_error(
           fmt::format("cannot write '{}': it exists and is not a regular "
@@ -209,13 +219,14 @@ void OutputFile::commit() {
     int reason = flushed ? 0 : errno;
     if (reason == 0 && buffer_) reason = buffer_->first_error;
     const bool failed = !flushed || std::ferror(file_) != 0;
-    if (!failed && ::fsync(::fileno(file_)) != 0) reason = errno;
+    if (!failed && !temp_.empty() && ::fsync(::fileno(file_)) != 0) reason = errno;
     const int closed = std::fclose(file_);
     file_ = nullptr;
     if (closed != 0 && reason == 0) reason = errno;
     if (failed || closed != 0 || reason != 0)
       fail(reason != 0 ? std::strerror(reason) : "a write failed");
   }
+  if (temp_.empty()) return;  // a device or pipe, written in place
   if (::rename(temp_.c_str(), target_.c_str()) != 0) fail(std::strerror(errno));
   unregister_temporary(registration_);
   temp_.clear();

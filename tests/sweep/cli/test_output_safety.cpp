@@ -3,6 +3,7 @@
 // file only once the new one is complete, and a write that fails (standard output included)
 // ends the command with exit 1, the path and the system's reason, leaving nothing beside.
 #include <gtest/gtest.h>
+#include <sys/stat.h>
 
 #include <filesystem>
 #include <set>
@@ -140,6 +141,19 @@ TEST(OutputSafety, AWriteThatFailsMidFileExitsOneWithThePathAndTheReason) {
   EXPECT_EQ(read_file(f.dir / "out.csv"), "the old contents\n");
   EXPECT_EQ(listing(f.dir), before);
   EXPECT_EQ(read_file(f.dir / "plain.sqlite"), plain);
+}
+
+TEST(OutputSafety, ADeviceOrAPipeIsWrittenInPlace) {
+  // -o /dev/null and a named pipe hold no file to lose: written directly, not refused.
+  const auto dir = test_dir();
+  small_scene(dir);
+  const Ran null = run_in(dir, "simulate pile.toml -q -o /dev/null");
+  EXPECT_EQ(null.status, 0) << null.err;
+  ASSERT_EQ(::mkfifo((dir / "pipe").c_str(), 0600), 0);
+  const Ran piped = run_shell(dir, "( cat pipe > copy.csv & '" + std::string(SANDPILE_BINARY) +
+                                       "' simulate pile.toml -q -o pipe; wait )");
+  EXPECT_EQ(piped.status, 0) << piped.err;
+  EXPECT_EQ(read_file(dir / "copy.csv").rfind("drop,grains_in_heap", 0), 0u);
 }
 
 TEST(OutputSafety, SimulateToAFullFileSystemExitsOne) {
