@@ -6,6 +6,8 @@ add_library(sandpile_analysis STATIC
   discrete_exponential.cpp
   discrete_lognormal.cpp
   discrete_power_law.cpp
+  effective_exponent.cpp
+  finite_size_scaling.cpp
   few_seeds.cpp
   flank_profile.cpp
   hurwitz_zeta.cpp
@@ -16,6 +18,7 @@ add_library(sandpile_analysis STATIC
   log_binning.cpp
   plot.cpp
   power_law_bootstrap.cpp
+  power_law_cutoff.cpp
   power_law_fit.cpp
   power_law_report.cpp
   replicates.cpp

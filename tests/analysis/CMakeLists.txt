@@ -8,6 +8,8 @@ sandpile_add_test(analysis_tests
     test_contact_overlaps.cpp
     test_discrete_lognormal.cpp
     test_discrete_power_law.cpp
+    test_effective_exponent.cpp
+    test_finite_size_scaling.cpp
     test_few_seeds.cpp
     test_flank_profile.cpp
     test_hurwitz_zeta.cpp
@@ -19,6 +21,7 @@ sandpile_add_test(analysis_tests
     test_no_measured_numbers.cpp
     test_plot.cpp
     test_power_law_bootstrap.cpp
+    test_power_law_cutoff.cpp
     test_power_law_fit.cpp
     test_seeds_to_decide.cpp
     test_two_sample.cpp
