@@ -86,8 +86,7 @@ Result<MomentScaling> moment_scaling(std::span<const SizeSample> sizes,
   if (sizes.size() < 3)
     return AnalysisError{
         fmt::format("moment analysis: {} system size(s), at least three needed", sizes.size())};
-  if (options.q.size() < 3)
-    return AnalysisError{"moment analysis: at least three moments needed"};
+  if (options.q.size() < 3) return AnalysisError{"moment analysis: at least three moments needed"};
   std::vector<double> log_size;
   std::vector<Counts> counts;
   std::vector<std::vector<double>> moments;

@@ -22,15 +22,18 @@ struct SizeSample {
 };
 
 struct MomentScalingOptions {
-  std::vector<double> q{1.0, 1.25, 1.5, 1.75, 2.0, 2.25, 2.5, 2.75, 3.0};
+  // Well above the crossover at q = τ − 1 (about ½ for avalanche exponents near 1.5), where the
+  // corrections to scaling fall as s_c^−(q+1−τ): at q = 1 they still bias τ by a tenth on
+  // cutoffs of a hundred grains.
+  std::vector<double> q{1.5, 1.75, 2.0, 2.25, 2.5, 2.75, 3.0, 3.25, 3.5};
   std::size_t replicates = 400;  // bootstrap: avalanches resampled within each size
   std::uint64_t seed = 1;
 };
 
 struct MomentScaling {
-  std::vector<double> q, sigma, sigma_error;  // σ(q) and its bootstrap sd
-  double D = 0, D_error = 0;                  // slope of σ(q); error: bootstrap sd
-  double tau = 0, tau_error = 0;              // 1 − intercept/D
+  std::vector<double> q, sigma, sigma_error;         // σ(q) and its bootstrap sd
+  double D = 0, D_error = 0;                         // slope of σ(q); error: bootstrap sd
+  double tau = 0, tau_error = 0;                     // 1 − intercept/D
   std::vector<double> tau_replicates, D_replicates;  // per bootstrap replicate, in order
 };
 

@@ -71,7 +71,8 @@ double objective(const TailStatistics& t, double alpha, double rate, std::int64_
 
 double log_cutoff_norm(double alpha, double rate, std::int64_t xmin) {
   if (rate < 0 || xmin < 1) return INFINITY;
-  const double first = -alpha * std::log(static_cast<double>(xmin)) - rate * static_cast<double>(xmin);
+  const double first =
+      -alpha * std::log(static_cast<double>(xmin)) - rate * static_cast<double>(xmin);
   double sum = 0;
   for (std::int64_t s = xmin; s < xmin + summed_terms; ++s) {
     const double x = static_cast<double>(s);
@@ -114,23 +115,25 @@ Result<CutoffFit> fit_power_law_cutoff(const ValueCounts& data, std::int64_t xmi
   CutoffFit fit;
   fit.xmin = xmin;
   fit.n_tail = static_cast<std::int64_t>(t.n);
-  fit.alpha = fixed_alpha ? *fixed_alpha
-                          : golden_minimum(
-                                [&](double a) { return objective(t, a, best_rate(a), xmin); },
-                                alpha_low, alpha_high);
+  fit.alpha = fixed_alpha
+                  ? *fixed_alpha
+                  : golden_minimum([&](double a) { return objective(t, a, best_rate(a), xmin); },
+                                   alpha_low, alpha_high);
   fit.rate = best_rate(fit.alpha);
   fit.log_likelihood = -t.n * objective(t, fit.alpha, fit.rate, xmin);
   // The observed information by second differences of n·objective.
   const double ha = 1e-3, hr = std::max(1e-3 * fit.rate, 1e-7);
   auto f = [&](double a, double r) { return t.n * objective(t, a, r, xmin); };
   const double f0 = f(fit.alpha, fit.rate);
-  const double faa = (f(fit.alpha + ha, fit.rate) - 2 * f0 + f(fit.alpha - ha, fit.rate)) / (ha * ha);
+  const double faa =
+      (f(fit.alpha + ha, fit.rate) - 2 * f0 + f(fit.alpha - ha, fit.rate)) / (ha * ha);
   if (fit.rate - hr <= 0) {
     fit.rate_error = NAN;  // at the boundary: no cutoff resolved
     fit.alpha_error = 1 / std::sqrt(faa);
     return fit;
   }
-  const double frr = (f(fit.alpha, fit.rate + hr) - 2 * f0 + f(fit.alpha, fit.rate - hr)) / (hr * hr);
+  const double frr =
+      (f(fit.alpha, fit.rate + hr) - 2 * f0 + f(fit.alpha, fit.rate - hr)) / (hr * hr);
   if (fixed_alpha) {
     fit.alpha_error = 0;
     fit.rate_error = 1 / std::sqrt(frr);

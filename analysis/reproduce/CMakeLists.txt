@@ -14,8 +14,10 @@ add_library(sandpile_reproduce STATIC
   reproduce_command.cpp
   shape_verdicts.cpp
   study_runner.cpp
+  why_exponent.cpp
   why_integrator.cpp
   why_round.cpp
+  why_steep.cpp
   follow_up_source.cpp
 )
 target_link_libraries(sandpile_reproduce

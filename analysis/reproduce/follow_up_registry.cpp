@@ -6,8 +6,10 @@
 #include <fmt/format.h>
 
 #include "analysis/reproduce/row_names.hpp"
+#include "analysis/reproduce/why_exponent.hpp"
 #include "analysis/reproduce/why_integrator.hpp"
 #include "analysis/reproduce/why_round.hpp"
+#include "analysis/reproduce/why_steep.hpp"
 
 namespace sandpile::reproduce {
 
@@ -19,6 +21,10 @@ std::vector<std::string> FollowUpStudy::explains(Variant variant) const {
       const auto sizes = pile_sizes(variant);
       return {row_name::round_flattens(sizes.round_small, sizes.round_large)};
     }
+    case FollowUpId::steep_300:
+      return {row_name::composite_slope(pile_sizes(variant).composite_small)};
+    case FollowUpId::exponent_size:
+      return {std::string(row_name::size_exponent)};
   }
   return {};
 }
@@ -38,6 +44,21 @@ const std::vector<FollowUpStudy>& follow_up_studies() {
        "whether round grains with friction, at the step of friction revision 2, come to rest and "
        "go on flattening up to the paper's N = 1800",
        {Variant::medium}},
+      {FollowUpId::steep_300,
+       "sensitivity_300",
+       "What makes a 300-grain pile steep?",
+       "which factor of the scene, varied one at a time against the medium variant's own "
+       "300-grain piles, moves Φ(300) by at least 1°, and whether any of them gives the paper's "
+       "≈ 21° for one pile",
+       {Variant::medium}},
+      {FollowUpId::exponent_size,
+       "platform_sizes",
+       "The avalanche exponent's finite size",
+       "how the avalanche sizes on the finite platform scale with its length P (the moment "
+       "analysis: τ and the cutoff exponent D), and so which exponent the maximum-likelihood "
+       "fit of Fig. 7 would give on the paper's 820 mm platform",
+       {Variant::medium},
+       {"platform_480"}},
   };
   return table;
 }
@@ -70,6 +91,12 @@ std::vector<FollowUpSection> reproduce_follow_ups(const FollowUpContext& ctx) {
       case FollowUpId::round_1800:
         section = reproduce_why_round(ctx, study);
         break;
+      case FollowUpId::steep_300:
+        section = reproduce_why_steep(ctx, study);
+        break;
+      case FollowUpId::exponent_size:
+        section = reproduce_why_exponent(ctx, study);
+        break;
     }
     section.explains = study.explains(ctx.variant);
     out.push_back(std::move(section));
@@ -80,6 +107,7 @@ std::vector<FollowUpSection> reproduce_follow_ups(const FollowUpContext& ctx) {
 std::string follow_up_line(const FollowUpSection& section) {
   if (section.complete && !section.reason.empty())
     return fmt::format("{} ({})", section.reason, section.heading);
+  if (section.not_run) return fmt::format("{}: not yet run", section.heading);
   if (!section.store_found)
     return fmt::format("{}: under way, its store is not in the repository yet", section.heading);
   return fmt::format("{}: under way, {} of {} runs done", section.heading, section.done,

@@ -15,7 +15,7 @@
 
 namespace sandpile::reproduce {
 
-enum class FollowUpId { integrator_1100, round_1800 };
+enum class FollowUpId { integrator_1100, round_1800, steep_300, exponent_size };
 
 struct FollowUpStudy {
   FollowUpId id;
@@ -23,6 +23,8 @@ struct FollowUpStudy {
   std::string_view title;         // the question, as the report's heading
   std::string_view decides;       // what it decides, in words
   std::vector<Variant> variants;  // the variants whose rows it explains
+  // Further study files (same directory, without ".toml") whose runs go into the same store.
+  std::vector<std::string_view> more_study_files = {};
   // Builds the summary rows it explains, by the rows' names (row_names.hpp).
   std::vector<std::string> explains(Variant variant) const;
 };
@@ -46,6 +48,7 @@ struct FollowUpSection {
   std::size_t done = 0, planned = 0;
   bool complete = false;     // every planned run done: its conclusion may be printed as a reason
   bool store_found = false;  // the store exists where it was read
+  bool not_run = false;      // no store and nothing to report: the section says how to run it
   std::string reason;        // one sentence for the rows it explains, computed; empty if none
   std::vector<std::string> explains;
 };
@@ -54,6 +57,8 @@ struct FollowUpContext {
   Variant variant = Variant::medium;
   std::filesystem::path studies_dir;  // studies/paper
   std::filesystem::path why_dir;      // where the stores are read (copies may sit elsewhere)
+  // Where a follow-up draws its figures (the report's figures directory); none: no figures.
+  const ReproduceContext* figures = nullptr;
 };
 
 // Every follow-up of the variant, analysed; an unreadable study file or store gives a section
@@ -61,7 +66,7 @@ struct FollowUpContext {
 std::vector<FollowUpSection> reproduce_follow_ups(const FollowUpContext& ctx);
 
 // The line a disagreeing row carries for a follow-up that explains it: its reason when
-// complete, "under way: k of n runs done" otherwise.
+// complete, "not yet run" without a store, "under way: k of n runs done" otherwise.
 std::string follow_up_line(const FollowUpSection& section);
 
 }  // namespace sandpile::reproduce

@@ -1,6 +1,8 @@
 #include "analysis/reproduce/follow_up_source.hpp"
 
 #include <filesystem>
+#include <string_view>
+#include <vector>
 
 #include <fmt/format.h>
 
@@ -16,6 +18,21 @@ FollowUpSection follow_up_unavailable(const FollowUpStudy& study, std::size_t pl
   s.planned = planned;
   s.body = fmt::format("Study `studies/paper/why/{}.toml`, store `{}`: {}.\n", study.key,
                        follow_up_store_name(study), why);
+  return s;
+}
+
+FollowUpSection follow_up_not_run(const FollowUpStudy& study) {
+  FollowUpSection s;
+  s.id = study.id;
+  s.heading = std::string(study.title);
+  s.not_run = true;
+  std::vector<std::string_view> files{study.key};
+  files.insert(files.end(), study.more_study_files.begin(), study.more_study_files.end());
+  for (const auto& f : files)
+    s.body += fmt::format(
+        "Not yet run: `studies/paper/why/{0}.toml`, `build/sandpile run studies/paper/why/{0}.toml "
+        "--db {1}`.\n",
+        f, follow_up_store_name(study));
   return s;
 }
 

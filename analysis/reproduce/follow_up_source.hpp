@@ -26,4 +26,8 @@ std::variant<FollowUpSource, FollowUpSection> open_follow_up(const FollowUpConte
 FollowUpSection follow_up_unavailable(const FollowUpStudy& study, std::size_t planned,
                                       const std::string& why);
 
+// The section of a follow-up whose store does not exist yet: "Not yet run:" with the study files
+// and the commands that run them, and no number.
+FollowUpSection follow_up_not_run(const FollowUpStudy& study);
+
 }  // namespace sandpile::reproduce

@@ -152,7 +152,8 @@ void run(const Options& o) {
   // The follow-up studies are not run here (each is its own long `sandpile run`); their stores
   // are read as they are.
   report.follow_ups = reproduce_follow_ups(
-      {variant, studies_dir, o.why.empty() ? studies_dir / "why" : std::filesystem::path(o.why)});
+      {variant, studies_dir, o.why.empty() ? studies_dir / "why" : std::filesystem::path(o.why),
+       &ctx});
   report.costs = study_costs(db, studies);
   report.sweep_span_s = sweep_span_s(db, studies);
   report.code_versions = code_versions(db, studies);

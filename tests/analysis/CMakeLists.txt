@@ -52,7 +52,9 @@ if(TARGET sandpile_reproduce)
       reproduce/test_figure_registry.cpp
       reproduce/test_report.cpp
       reproduce/test_shape_verdicts.cpp
+      reproduce/test_why_exponent.cpp
       reproduce/test_why_integrator.cpp
+      reproduce/test_why_steep.cpp
     LIBS sandpile_reproduce
     LABELS analysis)
 endif()

@@ -69,10 +69,10 @@ TEST(FiniteSizeScaling, CollapsedHistogramsOfTwoSizesCoincide) {
   // interpolated in log-log between its bins, agrees within three Poisson errors; a D wrong
   // by half a unit shifts the curves apart at the cutoff.
   auto worst_mismatch = [&](double d) {
-    const auto a = collapse_points(log_binned_histogram(sizes[0].values), sizes[0].system_size,
-                                   tau, d);
-    const auto b = collapse_points(log_binned_histogram(sizes[3].values), sizes[3].system_size,
-                                   tau, d);
+    const auto a =
+        collapse_points(log_binned_histogram(sizes[0].values), sizes[0].system_size, tau, d);
+    const auto b =
+        collapse_points(log_binned_histogram(sizes[3].values), sizes[3].system_size, tau, d);
     double worst = 0;
     for (std::size_t i = 0; i < a.x.size(); ++i) {
       if (a.y_error[i] > 0.2 * a.y[i]) continue;  // too few avalanches in the bin
