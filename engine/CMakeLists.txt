@@ -23,7 +23,7 @@ add_library(sandpile_engine STATIC
   scene/scene_file.cpp
   protocol/drop_placement.cpp
   protocol/explicit_bodies.cpp
-  protocol/grow_pile.cpp
+  measure/grow_pile.cpp
   measure/surface_profile.cpp
   measure/heap_measures.cpp
   measure/drop_measurement.cpp

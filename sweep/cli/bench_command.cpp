@@ -7,8 +7,8 @@
 #include <vector>
 
 #include "engine/measure/drop_measurement.hpp"
+#include "engine/measure/grow_pile.hpp"
 #include "engine/parallel/worker_team.hpp"
-#include "engine/protocol/grow_pile.hpp"
 #include "engine/protocol/runner.hpp"
 #include "sweep/cli/bench_scenes.hpp"
 #include "sweep/cli/bench_sleeping.hpp"

@@ -13,7 +13,7 @@
 #include <vector>
 
 #include "engine/measure/drop_measurement.hpp"
-#include "engine/protocol/grow_pile.hpp"
+#include "engine/measure/grow_pile.hpp"
 #include "engine/protocol/runner.hpp"
 #include "engine/scene/scene_file.hpp"
 #include "sweep/cli/bench_scenes.hpp"

@@ -8,8 +8,8 @@
 
 #include "engine/measure/drop_csv.hpp"
 #include "engine/measure/drop_measurement.hpp"
+#include "engine/measure/grow_pile.hpp"
 #include "engine/parallel/worker_team.hpp"
-#include "engine/protocol/grow_pile.hpp"
 #include "engine/scene/scene_file.hpp"
 #include "sweep/cli/commands.hpp"
 #include "sweep/cli/drop_progress_line.hpp"

@@ -9,8 +9,8 @@
 #include <chrono>
 
 #include "engine/measure/drop_measurement.hpp"
+#include "engine/measure/grow_pile.hpp"
 #include "engine/measure/slope_lines.hpp"
-#include "engine/protocol/grow_pile.hpp"
 #include "engine/protocol/instability.hpp"
 #include "engine/protocol/runner.hpp"
 #include "engine/scene/scene_error.hpp"

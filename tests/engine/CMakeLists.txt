@@ -13,6 +13,7 @@ sandpile_add_test(test_engine
     integrate/test_gear_lanes.cpp
     integrate/test_time_step.cpp
     measure/test_drop_csv.cpp
+    measure/test_grow_pile.cpp
     measure/test_measure.cpp
     measure/test_probe_measures.cpp
     measure/test_slope_lines.cpp
@@ -21,7 +22,6 @@ sandpile_add_test(test_engine
     parallel/test_threads_same_bits.cpp
     parallel/test_worker_team.cpp
     protocol/test_determinism.cpp
-    protocol/test_grow_pile.cpp
     protocol/test_guards.cpp
     protocol/test_sizes.cpp
     scene/test_scene_file.cpp

@@ -4,7 +4,7 @@
 
 #include <vector>
 
-#include "engine/protocol/grow_pile.hpp"
+#include "engine/measure/grow_pile.hpp"
 #include "tests/engine/scene_fixtures.hpp"
 
 namespace sandpile {

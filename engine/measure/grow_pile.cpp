@@ -1,4 +1,4 @@
-#include "engine/protocol/grow_pile.hpp"
+#include "engine/measure/grow_pile.hpp"
 
 #include <chrono>
 
