@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 
-#include "engine/measure/heap_measures.hpp"
 #include "engine/neighbors/overlapping_pairs.hpp"
 
 namespace sandpile {

@@ -6,22 +6,6 @@
 
 namespace sandpile {
 
-Eigen::Matrix2Xd grain_centres(const World& world) {
-  const auto& d = world.disks;
-  Eigen::Matrix2Xd c(2, world.grain_count());
-  for (std::int32_t g = 0; g < world.grain_count(); ++g) {
-    const auto& gr = world.grains[static_cast<std::size_t>(g)];
-    Eigen::Vector2d s = Eigen::Vector2d::Zero();
-    double m = 0;
-    for (std::int32_t k = gr.first_disk; k < gr.first_disk + gr.disk_count; ++k) {
-      s += d.mass[k] * d.position.col(k);
-      m += d.mass[k];
-    }
-    c.col(g) = s / m;
-  }
-  return c;
-}
-
 HeapMass heap_mass(const World& world, double axis_x_m, double base_y_m) {
   HeapMass h;
   const auto& d = world.disks;

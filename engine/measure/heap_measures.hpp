@@ -34,7 +34,4 @@ struct PileSlope {
 PileSlope pile_slope(const World& world, const SurfaceProfile& profile,
                      const MeasureParams& params);
 
-// Grain centres of mass, indexed like world.grains.
-Eigen::Matrix2Xd grain_centres(const World& world);
-
 }  // namespace sandpile

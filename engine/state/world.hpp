@@ -28,4 +28,7 @@ struct World {
   void load(class ByteReader& in);  // the platform must already exist when the scene has one
 };
 
+// Grain centres of mass, indexed like world.grains.
+Eigen::Matrix2Xd grain_centres(const World& world);
+
 }  // namespace sandpile
