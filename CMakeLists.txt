@@ -63,7 +63,7 @@ endif()
 # `sandpile reproduce` (the paper figure by figure) builds on all of the above.
 add_subdirectory(analysis/reproduce)
 # The executable wires the commands of all of the above.
-add_subdirectory(sweep/app)
+add_subdirectory(analysis/app)
 
 if(SANDPILE_TESTS)
   enable_testing()

@@ -31,5 +31,5 @@ target_include_directories(sandpile_cli PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(sandpile_cli PUBLIC sandpile_engine sandpile_render CLI11::CLI11 fmt::fmt
   PRIVATE sandpile_study sandpile_scheduler sandpile_store sandpile_warnings)
 
-# The `sandpile` executable is sweep/app/ (added by the top-level CMakeLists.txt after the
-# analysis, whose commands it also registers).
+# The `sandpile` executable is analysis/app/ (added by the top-level CMakeLists.txt last): it
+# registers the commands of the sweep and of the analysis, so it sits above both.

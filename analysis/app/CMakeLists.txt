@@ -1,6 +1,6 @@
 # The `sandpile` executable: main (the composition root) with the commands of the sweep
-# (sweep/cli/) and of the analysis, so that the arrow from the commands to the analysis starts
-# here and no library of the sweep includes the analysis.
+# (sweep/cli/) and of the analysis. It lives on the top floor (the analysis, which already builds
+# on the sweep), so that every include runs down: engine <- sweep <- analysis.
 set(cli ${PROJECT_SOURCE_DIR}/sweep/cli)
 add_executable(sandpile main.cpp ${cli}/check_command.cpp ${cli}/run_command.cpp
   ${cli}/store_commands.cpp ${cli}/drops_so_far.cpp ${cli}/forget_command.cpp ${cli}/cost_rate.cpp

@@ -1,5 +1,5 @@
-// sandpile: one executable. The composition root: it sits above the sweep and the analysis and
-// registers the commands of each; nothing below includes it.
+// sandpile: one executable. The composition root: it registers the commands of the sweep and of
+// the analysis, from the top of the tree (the analysis builds on the sweep); nothing includes it.
 #include <fmt/format.h>
 #include <CLI/CLI.hpp>
 
