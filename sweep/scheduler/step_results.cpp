@@ -7,8 +7,7 @@ namespace sandpile::scheduler {
 
 std::vector<store::RunScalar> step_results(const SceneConfig& scene, double dt_s) {
   const double contact_time = time_step_from_pairs(pair_kinds(scene), 1).contact_time_s;
-  // Relative slack: t_c/n and the engine's own division may differ in the last bit.
-  const bool capped = !scene.dt_s && dt_s < contact_time / scene.steps_per_contact * (1 - 1e-9);
+  const bool capped = scene_step(scene).capped;
   return {
       {"dt_s", dt_s, "s"},
       {"contact_time_s", contact_time, "s"},

@@ -109,5 +109,23 @@ TEST(ProbeExecutor, SamplesLandOnTheSameInstantsWhateverTheStep) {
   }
 }
 
+TEST(ProbeExecutor, ARunStoresWhetherTheStabilityBoundCutItsStep) {
+  // t_c/1 lies far above Gear-6's bound, so the step is cut below it; t_c/40 lies under it.
+  const sweep::Study study = sweep::load_study_text(pair_study("1, 40"), "pair.toml");
+  ASSERT_EQ(study.runs.size(), 2u);
+  std::map<double, double> capped;  // by steps_per_contact
+  for (const sweep::RunPlan& plan : study.runs) {
+    MemorySink sink;
+    const RunOutcome outcome = execute_run(plan, {}, std::nullopt, sink, [] { return false; });
+    ASSERT_EQ(outcome.kind, OutcomeKind::finished) << outcome.reason;
+    capped[plan.scene.steps_per_contact] = result(outcome, "dt_capped");
+    if (plan.scene.steps_per_contact == 1) {
+      EXPECT_GT(result(outcome, "contact_steps"), 2);
+    }
+  }
+  EXPECT_EQ(capped.at(1), 1);
+  EXPECT_EQ(capped.at(40), 0);
+}
+
 }  // namespace
 }  // namespace sandpile::scheduler
