@@ -53,6 +53,7 @@ double result_or_nan(const AccuracyRun& run, const std::string& name) {
 
 AccuracySettings settings_of(const AccuracyRun& run) {
   const SceneConfig defaults;
+  const SleepParams& sleep = params_of<Sleeping>(defaults);
   AccuracySettings s;
   if (const std::string* v = param(run, "scene.integrator")) s.integrator = *v;
   s.contact_steps = result_or_nan(run, "contact_steps");
@@ -60,9 +61,9 @@ AccuracySettings settings_of(const AccuracyRun& run) {
   const auto [first, last] = run.params.equal_range("scene.effects[]");
   s.sleeping = std::any_of(first, last, [](const auto& kv) { return kv.second == "sleeping"; });
   s.v_rest_m_s = number_or(run, "drop.v_rest", defaults.drop.v_rest_m_s);
-  s.sleep_speed_m_s = number_or(run, "sleep.speed", defaults.sleep.sleep_speed_m_s);
-  s.sleep_time_s = number_or(run, "sleep.time", defaults.sleep.sleep_time_s);
-  s.wake_speed_m_s = number_or(run, "sleep.wake_speed", defaults.sleep.wake_speed_m_s);
+  s.sleep_speed_m_s = number_or(run, "sleep.speed", sleep.sleep_speed_m_s);
+  s.sleep_time_s = number_or(run, "sleep.time", sleep.sleep_time_s);
+  s.wake_speed_m_s = number_or(run, "sleep.wake_speed", sleep.wake_speed_m_s);
   for (const char* key : {"scene.dt", "drop.v_rest", "sleep.speed", "sleep.time",
                           "sleep.wake_speed", "sleep.wake_force"})
     if (const std::string* v = param(run, key))

@@ -26,7 +26,7 @@ struct EdgeRemoval {
   // The other half of the rule above, which the effect set alone cannot tell.
   template <class Config>
   static ParamError check(const Config& c) {
-    if (c.platform.finite) return {};
+    if (c.effect_params.template get<PlatformParams>("platform").finite) return {};
     return {"platform.kind", "\"finite\" when the removal effect is on"};
   }
 

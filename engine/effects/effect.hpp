@@ -21,9 +21,9 @@
 //   field_energy(world, material, reference_y)  potential energy in an external field, J
 //   add_pair_kinds(config, SceneMasses, kinds)   the kinds of pair it adds to the step choice
 //
-// Parameters (the effect reads and checks its own scene-file table):
+// Parameters (the effect reads and checks its own scene-file table; the scene holds them under
+// the effect's name, engine/scene/effect_params.hpp, and params_of<E>(config) reads them):
 //   Params, table                     its parameters and the name of their table
-//   params(config)                    where they sit in the scene (SceneConfig)
 //   read(TableReader&, Params&)       reads and checks the table's keys
 //   check(config) -> ParamError       a rule between its parameters and the rest of the scene
 //
@@ -82,6 +82,12 @@ struct ParamError {
   std::string_view key, expected;
   explicit operator bool() const { return !key.empty(); }
 };
+
+// Effect E's parameters in a scene (Config is SceneConfig, which effects do not include).
+template <class E, class Config>
+decltype(auto) params_of(Config& c) {
+  return c.effect_params.template of<E>();
+}
 
 template <class E>
 constexpr bool effect_always_on() {

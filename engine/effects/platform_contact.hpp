@@ -22,10 +22,6 @@ struct PlatformContact {
 
   using Params = PlatformParams;
   static constexpr std::string_view table = "platform";
-  template <class Config>
-  static auto& params(Config& c) {
-    return c.platform;
-  }
   template <class Table>
   static void read(Table& t, Params& p) {
     constexpr double inf = std::numeric_limits<double>::infinity();
@@ -42,7 +38,7 @@ struct PlatformContact {
   // The platform's disks are part of the world: the neighbour search and the pictures see them.
   template <class Config>
   static void setup(World& w, const Config& c) {
-    w.platform.emplace(c.platform, 0.0, Rng(c.seed, RngStream::platform));
+    w.platform.emplace(params_of<PlatformContact>(c), 0.0, Rng(c.seed, RngStream::platform));
   }
   // An infinite platform grows under a spreading pile.
   template <class Stage>

@@ -24,10 +24,6 @@ struct Sleeping {
 
   using Params = SleepParams;
   static constexpr std::string_view table = "sleep";
-  template <class Config>
-  static auto& params(Config& c) {
-    return c.sleep;
-  }
   template <class Table>
   static void read(Table& t, Params& p) {
     constexpr double inf = std::numeric_limits<double>::infinity();
@@ -54,7 +50,7 @@ struct Sleeping {
   // Sleep checks run at the drop's rest checks.
   template <class Config>
   static State make_state(const Config& c, double dt_s) {
-    State s(c.sleep, c.material.gravity);
+    State s(params_of<Sleeping>(c), c.material.gravity);
     s.check_every(std::max<std::int64_t>(1, std::llround(c.drop.check_interval_s / dt_s)));
     return s;
   }

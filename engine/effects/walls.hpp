@@ -29,10 +29,6 @@ struct Walls {
 
   using Params = WallParams;
   static constexpr std::string_view table = "walls";
-  template <class Config>
-  static auto& params(Config& c) {
-    return c.walls;
-  }
   template <class Table>
   static void read(Table& t, Params& p) {
     if (auto w = t.number("width", 0, std::numeric_limits<double>::infinity(), true))
@@ -41,9 +37,9 @@ struct Walls {
 
   template <class Ctx>
   static void add_forces(Ctx& ctx) {
+    const WallParams& walls = params_of<Walls>(ctx.config);
     for_guarded_slices(ctx.team, ctx.disks, ctx.guard, [&](const auto& disks, OverlapGuard& g) {
-      add<typename Ctx::Laws>(ctx.world, ctx.spins, ctx.config.material, ctx.config.walls, g,
-                              disks);
+      add<typename Ctx::Laws>(ctx.world, ctx.spins, ctx.config.material, walls, g, disks);
     });
   }
 
@@ -73,7 +69,7 @@ struct Walls {
   static void add_contact_energy(const Ctx& ctx, double& e) {
     const auto& d = ctx.world.disks;
     const double y = ctx.config.material.normal_stiffness;
-    const double width = ctx.config.walls.width_m;
+    const double width = params_of<Walls>(ctx.config).width_m;
     auto overlap_energy = [&](double xi) { return contact_energy(y, xi); };
     for (std::int32_t i = 0; i < d.size(); ++i) {
       const double r = d.radius[i], x = d.position(0, i), y = d.position(1, i);

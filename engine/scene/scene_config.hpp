@@ -11,8 +11,8 @@
 
 #include "engine/effects/effect_list.hpp"
 #include "engine/integrate/integrator.hpp"
+#include "engine/scene/effect_params.hpp"
 #include "engine/state/material.hpp"
-#include "engine/state/platform.hpp"
 
 namespace sandpile {
 
@@ -70,12 +70,11 @@ struct SceneConfig {
   std::uint64_t seed = 1;
   Material material;
   GrainParams grain;
-  PlatformParams platform;
-  WallParams walls;
   DropParams drop;
   GuardParams guard;
   MeasureParams measure;
-  SleepParams sleep;
+  // Each effect's own parameters ([platform], [walls], [sleep], …): params_of<E>(config).
+  EffectParams effect_params;
   std::vector<BodySpec> bodies;
   std::optional<double> run_until_s;  // explicit-body protocol
 

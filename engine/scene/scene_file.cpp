@@ -154,13 +154,7 @@ SceneConfig parse_scene(const toml::table& root, const std::string& source) {
   }
   section(top, "material", source, [&](TableReader& t) { read_material(t, c.material); });
   section(top, "grain", source, [&](TableReader& t) { read_grain(t, c); });
-  // Each effect reads its own table, on or off: a study may set the keys of an effect that
-  // only some of its runs have.
-  AllEffects::for_each([&]<class E>() {
-    if constexpr (requires { E::table; })
-      section(top, std::string(E::table), source,
-              [&](TableReader& t) { E::read(t, E::params(c)); });
-  });
+  AllEffects::for_each([&]<class E>() { read_effect_table<E>(top, source, c); });
   section(top, "drop", source, [&](TableReader& t) { read_drop(t, c.drop); });
   section(top, "guard", source, [&](TableReader& t) { read_guard(t, c.guard); });
   section(top, "measure", source, [&](TableReader& t) { read_measure(t, c.measure); });

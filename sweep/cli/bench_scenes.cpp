@@ -18,7 +18,7 @@ SceneConfig box_scene(std::int64_t disks, std::uint64_t seed, const std::string&
   constexpr double r_mean = 1.5e-3, spacing = 4.2e-3, jitter = 1e-4;
   constexpr std::int64_t rows = 16;
   const std::int64_t cols = (disks + rows - 1) / rows;
-  c.walls.width_m = static_cast<double>(cols) * spacing;
+  params_of<Walls>(c).width_m = static_cast<double>(cols) * spacing;
   c.grain.size_m = r_mean;
   Rng rng(seed, RngStream::bodies);
   for (std::int64_t k = 0; k < disks; ++k) {

@@ -152,16 +152,19 @@ Heap grown_heap(const SleepingBenchOptions& o) {
 void run_sleeping_bench(const SleepingBenchOptions& o) {
   // Read before the growth, which may take hours, so that a bad file fails at once.
   std::optional<SleepParams> compare_sleep;
-  if (!o.compare_sleep_file.empty()) compare_sleep = parse_scene_file(o.compare_sleep_file).sleep;
+  if (!o.compare_sleep_file.empty()) {
+    const SceneConfig compare = parse_scene_file(o.compare_sleep_file);
+    compare_sleep = params_of<Sleeping>(compare);
+  }
   const Heap heap = o.from_db.empty() ? grown_heap(o) : stored_heap(o);
   const DropsCost& grow = heap.grow;
   const std::vector<std::byte>& state = heap.state;
 
   SceneConfig compared = heap.scene;
-  if (compare_sleep) compared.sleep = *compare_sleep;
+  if (compare_sleep) params_of<Sleeping>(compared) = *compare_sleep;
   // The same state continued twice; a sleep speed of 0 wakes every grain on restore.
   SceneConfig all_awake_heap = heap.scene;
-  all_awake_heap.sleep.sleep_speed_m_s = 0;
+  params_of<Sleeping>(all_awake_heap).sleep_speed_m_s = 0;
   auto asleep = make_runner(compared);
   auto awake = make_runner(all_awake_heap);
   awake->restore(state);

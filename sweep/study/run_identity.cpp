@@ -42,7 +42,8 @@ store::RunSpec RunPlan::spec() const {
   s.l_over_r = composite ? scene.grain.l_over_r : 0.0;
   s.grains = scene.drop.grains;
   s.spread = scene.grain.relative_spread;
-  if (scene.platform.finite) s.platform_length_m = scene.platform.length_m;
+  const PlatformParams& platform = params_of<PlatformContact>(scene);
+  if (platform.finite) s.platform_length_m = platform.length_m;
   return s;
 }
 

@@ -97,7 +97,7 @@ TEST(HardCases, ThousandDiskColumnAtRestCarriesItsWeightToTheBottom) {
   const double r = 1e-3, y = c.material.normal_stiffness, g = c.material.gravity;
   const double m = disk_mass(r, c.material.density);
   const int n = 1000;
-  c.walls.width_m = 2 * r * 1.001;
+  params_of<Walls>(c).width_m = 2 * r * 1.001;
   // Built at its static equilibrium: the contact under disk k carries the n − k disks above.
   double centre = r - n * m * g / y;
   for (int k = 0; k < n; ++k) {
@@ -145,7 +145,7 @@ TEST(HardCases, StepJustBelowTheBoundStaysBoundedForAMillionStepsWithoutDamping)
   for (const char* integ : {"gear6", "verlet"}) {
     auto c = test::disk_scene(effect_gravity | effect_walls, integ);
     c.material.normal_damping = 0;
-    c.walls.width_m = 0.01;
+    params_of<Walls>(c).width_m = 0.01;
     c.bodies = {test::disk_at(0.005, 0.004, 1.5e-3)};
     std::string which;
     c.dt_s = 0.98 * stability_bound(c.integrator, pair_kinds(c), &which);

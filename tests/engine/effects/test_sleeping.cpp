@@ -83,7 +83,7 @@ TEST(Sleeping, ResumedRunWithSleepingIsBitIdentical) {
 TEST(Sleeping, ASleepSpeedOfZeroIsTheSceneWithoutSleepingBitForBit) {
   auto plain = make_runner(pile(0));
   auto c = pile(effect_sleeping);
-  c.sleep.sleep_speed_m_s = 0;
+  params_of<Sleeping>(c).sleep_speed_m_s = 0;
   auto never = make_runner(c);
   for (int k = 0; k < 4; ++k) {
     const auto a = plain->drop_one();
@@ -101,7 +101,7 @@ TEST(Sleeping, RestoringWithASleepSpeedOfZeroWakesEveryGrain) {
   for (int k = 0; k < 6; ++k) run->drop_one();
   run->advance(20000);
   ASSERT_GT(frozen_disks(run->world()), run->world().disks.size() / 2);
-  c.sleep.sleep_speed_m_s = 0;
+  params_of<Sleeping>(c).sleep_speed_m_s = 0;
   auto awake = make_runner(c);
   awake->restore(run->checkpoint());
   const auto ev = awake->drop_one();
@@ -114,7 +114,7 @@ class BalanceCheck : public ::testing::Test {
  protected:
   void SetUp() override {
     auto c = pile(effect_sleeping);
-    c.sleep = balanced;
+    params_of<Sleeping>(c) = balanced;
     auto run = make_runner(c);
     for (int k = 0; k < 12; ++k) run->drop_one();
     run->advance(20000);

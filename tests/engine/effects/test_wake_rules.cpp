@@ -25,9 +25,10 @@ SceneConfig wake_pile(unsigned extra) {
 // drop, which then falls asleep again after the sleep time (no refresh time).
 SceneConfig rigid_pile(std::int64_t wake_all_every) {
   auto c = wake_pile(effect_sleeping);
-  c.sleep.wake_speed_m_s = c.sleep.leave_speed_m_s = c.sleep.slide_speed_m_s = 10;
-  c.sleep.wake_all_every = wake_all_every;
-  c.sleep.refresh_time_s = 0;
+  SleepParams& sleep = params_of<Sleeping>(c);
+  sleep.wake_speed_m_s = sleep.leave_speed_m_s = sleep.slide_speed_m_s = 10;
+  sleep.wake_all_every = wake_all_every;
+  sleep.refresh_time_s = 0;
   return c;
 }
 
@@ -48,8 +49,8 @@ TEST(WakeAll, ARefreshLetsTheHeapTakeUpTheLoadsItsSleepersHeld) {
     ASSERT_TRUE(ev.settled);
     // The whole heap, integrated at least until it can fall asleep again.
     const auto& c = refreshed->config();
-    EXPECT_GE(ev.disk_steps,
-              0.9 * c.sleep.sleep_time_s / refreshed->dt() * refreshed->world().disks.size());
+    EXPECT_GE(ev.disk_steps, 0.9 * params_of<Sleeping>(c).sleep_time_s / refreshed->dt() *
+                                 refreshed->world().disks.size());
   }
   auto never_asleep = make_runner(wake_pile(0));
   for (int k = 0; k < 12; ++k) never_asleep->drop_one();
@@ -74,8 +75,8 @@ TEST(WakeAll, OnlyEveryNthDropWakesTheHeap) {
   const auto a = plain->drop_one();
   const auto b = third->drop_one();
   const auto& c = third->config();
-  EXPECT_GT(b.disk_steps - a.disk_steps,
-            0.9 * c.sleep.sleep_time_s / third->dt() * (third->world().disks.size() - 5));
+  EXPECT_GT(b.disk_steps - a.disk_steps, 0.9 * params_of<Sleeping>(c).sleep_time_s / third->dt() *
+                                             (third->world().disks.size() - 5));
 }
 
 // A refresh time keeps the whole heap awake for that long: the refreshed drop costs at least
@@ -84,7 +85,7 @@ TEST(WakeAll, OnlyEveryNthDropWakesTheHeap) {
 TEST(WakeAll, ARefreshTimeKeepsTheWholeHeapAwakeThatLong) {
   auto brief = make_runner(rigid_pile(3));
   SceneConfig held_config = rigid_pile(3);
-  held_config.sleep.refresh_time_s = 0.03;
+  params_of<Sleeping>(held_config).refresh_time_s = 0.03;
   auto held = make_runner(held_config);
   for (int k = 1; k <= 2; ++k) {
     const auto a = brief->drop_one();
@@ -101,7 +102,7 @@ TEST(WakeAll, ARefreshTimeKeepsTheWholeHeapAwakeThatLong) {
   // and little else, not the heap for another sleep time.
   const auto next = held->drop_one();
   EXPECT_LT(next.disk_steps - 5.0 * static_cast<double>(next.steps),
-            0.5 * held_config.sleep.sleep_time_s / held->dt() * disks);
+            0.5 * params_of<Sleeping>(held_config).sleep_time_s / held->dt() * disks);
 }
 
 // A drop cut off by its cap within the refresh time ends the refresh time with it: a run
@@ -109,10 +110,10 @@ TEST(WakeAll, ARefreshTimeKeepsTheWholeHeapAwakeThatLong) {
 // interrupted. The drops settle without the refresh time, so their cap falls within it.
 TEST(WakeAll, ADropCappedWithinTheRefreshTimeLeavesNothingOutsideTheCheckpoint) {
   SceneConfig c = wake_pile(effect_sleeping);
-  c.sleep.wake_all_every = 1;
-  c.sleep.refresh_time_s = 10;
+  params_of<Sleeping>(c).wake_all_every = 1;
+  params_of<Sleeping>(c).refresh_time_s = 10;
   SceneConfig brief = c;
-  brief.sleep.refresh_time_s = 0;
+  params_of<Sleeping>(brief).refresh_time_s = 0;
   auto free = make_runner(brief);
   auto through = make_runner(c);
   auto first = make_runner(c);

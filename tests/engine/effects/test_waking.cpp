@@ -54,8 +54,9 @@ SceneConfig column(const std::string& integrator) {
   c.bodies = {test::disk_at(x, r, r), test::disk_at(x, 3 * r + 1e-3, r),
               test::disk_at(x, 5 * r + 8e-3, r)};
   // No speed wakes A or B: a load of 3 weights does, and B resting on A is one.
-  c.sleep.wake_speed_m_s = c.sleep.leave_speed_m_s = c.sleep.slide_speed_m_s = 10;
-  c.sleep.wake_force_factor = 3;
+  SleepParams& sleep = params_of<Sleeping>(c);
+  sleep.wake_speed_m_s = sleep.leave_speed_m_s = sleep.slide_speed_m_s = 10;
+  sleep.wake_force_factor = 3;
   return c;
 }
 
@@ -78,7 +79,7 @@ TEST(Waking, SleepersRestoredAwakeStartFromRest) {
     auto c = column(name);
     auto run = make_runner(c);
     test::run_for(*run, 0.039);  // A and B asleep, C falling
-    c.sleep.sleep_speed_m_s = 0;
+    params_of<Sleeping>(c).sleep_speed_m_s = 0;
     auto awake = make_runner(c);
     awake->restore(run->checkpoint());
     EXPECT_EQ(check_first_steps(*awake), 2);

@@ -70,7 +70,7 @@ TEST_P(EveryIntegrator, FrictionConservesOrbitalPlusSpinAngularMomentum) {
 TEST_P(EveryIntegrator, WithoutDampingEnergyStaysWithinABoundOverOneHundredThousandSteps) {
   auto c = test::disk_scene(effect_walls, GetParam());
   c.material.normal_damping = 0;
-  c.walls.width_m = 0.04;
+  params_of<Walls>(c).width_m = 0.04;
   c.bodies = gas(36, 13, false);
   for (auto& b : c.bodies) b.position += Eigen::Vector2d{3e-3, 3e-3};
   auto run = make_runner(c);
@@ -91,7 +91,7 @@ INSTANTIATE_TEST_SUITE_P(Integrators, EveryIntegrator, ::testing::ValuesIn(test:
 
 TEST(Rolling, DiskSlidingOnAFrictionalFloorEndsRollingAtTwoThirdsOfItsSpeed) {
   auto c = test::disk_scene(effect_gravity | effect_friction | effect_walls);
-  c.walls.width_m = 1.0;
+  params_of<Walls>(c).width_m = 1.0;
   const double r = 3e-3, v0 = 0.2;
   const double m = disk_mass(r, c.material.density);
   // Start at rest on the floor at the static overlap m g / Y.

@@ -125,7 +125,7 @@ TEST(Rotation, SpinInAColumnSqueezedBetweenWallsDecaysAtTheDefaultStep) {
   const double m = disk_mass(r, c.material.density);
   const double sink = m * c.material.gravity / c.material.normal_stiffness;
   const double squeeze = 50 * sink;
-  c.walls.width_m = 2 * (r - squeeze);
+  params_of<Walls>(c).width_m = 2 * (r - squeeze);
   for (int k = 0; k < 5; ++k)
     c.bodies.push_back(
         test::disk_at(r - squeeze, r - sink + k * 2 * (r - sink), r, 0, 0, k == 0 ? 10.0 : 0.0));

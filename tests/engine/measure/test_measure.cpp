@@ -109,9 +109,10 @@ TEST(Avalanche, CountsGrainsDisplacedBeyondTheThresholdExceptTheNewOne) {
 
 TEST(EdgeRemoval, AGrainFallingOffAFinitePlatformIsRemovedAndCountedOnce) {
   auto c = test::disk_scene(effect_gravity | effect_friction | effect_platform | effect_removal);
-  c.platform.finite = true;
-  c.platform.length_m = 6e-3;  // a single platform disk
-  c.platform.relative_spread = 0;
+  PlatformParams& platform = params_of<PlatformContact>(c);
+  platform.finite = true;
+  platform.length_m = 6e-3;  // a single platform disk
+  platform.relative_spread = 0;
   c.drop.grains = 3;
   c.drop.offset_m = 1e-3;  // off the crest: every grain rolls off
   c.drop.max_time_s = 0.5;

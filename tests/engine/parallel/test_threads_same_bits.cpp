@@ -86,7 +86,7 @@ TEST(ThreadsInsideAPile, RoundGrainsWithFrictionGiveTheSameBits) {
 // moving, many contacts per slice boundary.
 TEST(ThreadsInsideAPile, BoxOfFallingDisksGivesTheSameBits) {
   auto c = test::disk_scene(effect_gravity | effect_walls | effect_friction, "verlet");
-  c.walls.width_m = 0.03;
+  params_of<Walls>(c).width_m = 0.03;
   for (int row = 0; row < 6; ++row)
     for (int col = 0; col < 9; ++col)
       c.bodies.push_back(
@@ -109,7 +109,7 @@ TEST(ThreadsInsideAPile, BoxOfFallingDisksGivesTheSameBits) {
 // naming the pair the serial loop meets first.
 TEST(ThreadsInsideAPile, TheFirstOverlapTripIsTheSerialOne) {
   auto c = test::disk_scene(effect_gravity | effect_walls, "verlet");
-  c.walls.width_m = 0.2;
+  params_of<Walls>(c).width_m = 0.2;
   for (int k = 0; k < 24; ++k) c.bodies.push_back(test::disk_at(0.005 + 0.008 * k, 0.0015, 1.5e-3));
   c.bodies.push_back(test::disk_at(0.0051, 0.0016, 1.5e-3));  // deep in disk 0
   c.bodies.push_back(test::disk_at(0.1811, 0.0016, 1.5e-3));  // deep in disk 22

@@ -13,7 +13,7 @@ TEST(Guards, AbsurdStiffnessAtAFixedStepStopsWithAReason) {
   // A step far above the bound cannot be asked for; make the physics stiff after the
   // check instead, as a user's absurd parameter would, and see the guards catch it.
   c.bodies = {test::disk_at(0.01, 0.01, 1e-3, 0, -1), test::disk_at(0.01, 0.0035, 1e-3)};
-  c.walls.width_m = 0.02;
+  params_of<Walls>(c).width_m = 0.02;
   auto stiff = c;
   stiff.material.normal_stiffness = 1e12;
   stiff.dt_s = 1e-6;

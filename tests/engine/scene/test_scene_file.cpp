@@ -76,15 +76,15 @@ TEST(SceneFile, WrongTypeAndOutOfRangeValuesAreRefused) {
             std::string::npos);
   EXPECT_NE(error_of(std::string(good_pile) + "[sleep]\nwake_all_every = 1.5\n").find("an integer"),
             std::string::npos);
-  EXPECT_EQ(parse_scene_text(std::string(good_pile) + "[sleep]\nwake_all_every = 3\n", "g.toml")
-                .sleep.wake_all_every,
-            3);
+  const SceneConfig every_third =
+      parse_scene_text(std::string(good_pile) + "[sleep]\nwake_all_every = 3\n", "g.toml");
+  EXPECT_EQ(params_of<Sleeping>(every_third).wake_all_every, 3);
   EXPECT_NE(error_of(std::string(good_pile) + "[sleep]\nrefresh_time = -0.01\n")
                 .find("sleep.refresh_time"),
             std::string::npos);
-  EXPECT_EQ(parse_scene_text(std::string(good_pile) + "[sleep]\nrefresh_time = 0.05\n", "g.toml")
-                .sleep.refresh_time_s,
-            0.05);
+  const SceneConfig refreshed =
+      parse_scene_text(std::string(good_pile) + "[sleep]\nrefresh_time = 0.05\n", "g.toml");
+  EXPECT_EQ(params_of<Sleeping>(refreshed).refresh_time_s, 0.05);
 }
 
 TEST(SceneFile, ImpossibleCombinationsAreRefused) {

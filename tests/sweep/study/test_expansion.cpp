@@ -98,8 +98,8 @@ TEST(Expansion, AnySceneSectionCanBeSwept) {
 )"));
   ASSERT_EQ(s.runs.size(), 2u);
   EXPECT_DOUBLE_EQ(s.runs[0].scene.material.normal_damping, 1e4);
-  EXPECT_DOUBLE_EQ(s.runs[0].scene.sleep.sleep_speed_m_s, 1e-3);
-  EXPECT_DOUBLE_EQ(s.runs[1].scene.platform.mean_radius_m, 2e-3);
+  EXPECT_DOUBLE_EQ(params_of<Sleeping>(s.runs[0].scene).sleep_speed_m_s, 1e-3);
+  EXPECT_DOUBLE_EQ(params_of<PlatformContact>(s.runs[1].scene).mean_radius_m, 2e-3);
 }
 
 TEST(Expansion, StudyHeaderKeysAreRead) {
