@@ -74,18 +74,6 @@ void print_line(std::FILE* out, const char* name, const ShapeLine& line) {
              line.paper_in_ci95 ? "130 inside the 95 % interval" : "130 outside the 95 % interval");
 }
 
-LineSeries fit_series(const std::string& title, const LinearFit& f, double s_low, double s_high) {
-  LineSeries line;
-  line.title = title;
-  for (int i = 0; i <= 40; ++i) {
-    const double s = s_low + (s_high - s_low) * i / 40.0;
-    line.x.push_back(s), line.y.push_back(f.predict(s));
-    line.y_low.push_back(f.predict(s) - 1.96 * f.prediction_error(s));
-    line.y_high.push_back(f.predict(s) + 1.96 * f.prediction_error(s));
-  }
-  return line;
-}
-
 void run(const ShapeOptions& o, const AnalyzeIo& io) {
   auto estimator = parse_slope_estimator(o.estimator);
   if (!estimator) cli::fail(io, "shape", estimator.error());
@@ -145,30 +133,9 @@ void run(const ShapeOptions& o, const AnalyzeIo& io) {
   }
   store_and_report(o.db, io, identity, result);
   if (o.db.no_plot) return;
-  PlotSpec spec;
-  spec.title = fmt::format("Slope against shape (Fig. 11), {}", o.estimator);
-  spec.x_label = "shape value S";
-  spec.y_label = "slope Φ [deg]";
-  spec.caption =
-      describe_source(o.db.database, identity.run_ids) +
-      "; error bars: s.e. over seeds or within runs, the larger; bands: 95 % of the fitted line";
-  double s_low = 0, s_high = shape_peak_value();
-  if (!points.empty()) {
-    auto [lo, hi] = std::minmax_element(points.begin(), points.end(),
-                                        [](auto& a, auto& b) { return a.shape < b.shape; });
-    s_low = lo->shape, s_high = hi->shape;
-  }
-  spec.points = branch_series(*figure);
-  if (fits.lower.fit)
-    spec.lines.push_back(fit_series("fit, lower branch", *fits.lower.fit, s_low, s_high));
-  if (fits.upper.fit)
-    spec.lines.push_back(fit_series("fit, upper branch", *fits.upper.fit, s_low, s_high));
-  if (fits.combined.fit)
-    spec.lines.push_back(
-        fit_series(fmt::format("fit, both: a = {:.0f} ± {:.0f}", fits.combined.fit->slope,
-                               fits.combined.fit->slope_error),
-                   *fits.combined.fit, s_low, s_high));
-  if (auto line = round_line(*figure, s_low, s_high)) spec.lines.push_back(*line);
+  const PlotSpec spec =
+      shape_plot(*figure, fmt::format("Slope against shape (Fig. 11), {}", o.estimator),
+                 describe_source(o.db.database, identity.run_ids));
   write_plot_or_fail(spec, plot_prefix(o.db, "shape"), io, "shape", o.db.json);
 }
 

@@ -3,6 +3,7 @@
 // seed done) can still be looked at. Its mean alone cannot enter a weighted fit.
 #include "analysis/db/slope_against_shape.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include <fmt/format.h>
@@ -49,6 +50,8 @@ Result<SlopeAgainstShape> slope_against_shape(const SlopeEnsembles& ensembles,
   return out;
 }
 
+namespace {
+
 std::vector<PointSeries> branch_series(const SlopeAgainstShape& figure) {
   std::vector<PointSeries> out;
   for (ShapeBranch branch : {ShapeBranch::lower, ShapeBranch::upper}) {
@@ -72,6 +75,50 @@ std::optional<LineSeries> round_line(const SlopeAgainstShape& figure, double s_l
                     {mean, mean},
                     {mean - error, mean - error},
                     {mean + error, mean + error}};
+}
+
+LineSeries fit_series(const std::string& title, const LinearFit& f, double s_low, double s_high) {
+  LineSeries line;
+  line.title = title;
+  for (int i = 0; i <= 40; ++i) {
+    const double s = s_low + (s_high - s_low) * i / 40.0;
+    line.x.push_back(s), line.y.push_back(f.predict(s));
+    line.y_low.push_back(f.predict(s) - 1.96 * f.prediction_error(s));
+    line.y_high.push_back(f.predict(s) + 1.96 * f.prediction_error(s));
+  }
+  return line;
+}
+
+}  // namespace
+
+PlotSpec shape_plot(const SlopeAgainstShape& figure, std::string title, const std::string& source) {
+  PlotSpec spec;
+  spec.title = std::move(title);
+  spec.x_label = "shape value S";
+  spec.y_label = "slope Φ [deg]";
+  spec.caption =
+      source +
+      "; error bars: s.e. over seeds or within runs, the larger; bands: 95 % of the fitted line";
+  double s_low = 0, s_high = shape_peak_value();
+  const std::vector<ShapePoint> points = figure.points();
+  if (!points.empty()) {
+    auto [lo, hi] = std::minmax_element(points.begin(), points.end(),
+                                        [](auto& a, auto& b) { return a.shape < b.shape; });
+    s_low = lo->shape, s_high = hi->shape;
+  }
+  spec.points = branch_series(figure);
+  const ShapeFits& fits = figure.fits;
+  if (fits.lower.fit)
+    spec.lines.push_back(fit_series("fit, lower branch", *fits.lower.fit, s_low, s_high));
+  if (fits.upper.fit)
+    spec.lines.push_back(fit_series("fit, upper branch", *fits.upper.fit, s_low, s_high));
+  if (fits.combined.fit)
+    spec.lines.push_back(
+        fit_series(fmt::format("fit, both: a = {:.0f} ± {:.0f}", fits.combined.fit->slope,
+                               fits.combined.fit->slope_error),
+                   *fits.combined.fit, s_low, s_high));
+  if (auto line = round_line(figure, s_low, s_high)) spec.lines.push_back(*line);
+  return spec;
 }
 
 }  // namespace sandpile::analysis::db

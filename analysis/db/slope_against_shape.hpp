@@ -44,12 +44,10 @@ struct SlopeAgainstShape {
 Result<SlopeAgainstShape> slope_against_shape(const SlopeEnsembles& ensembles,
                                               SlopeEstimator estimator);
 
-// The composite points as the figure draws them: one series per branch, lower (L/r <= 9.657)
-// first, with their error bars.
-std::vector<PointSeries> branch_series(const SlopeAgainstShape& figure);
-
-// The round-grain mean as a level line with its error band over s_low <= S <= s_high; none
-// without round-grain sets.
-std::optional<LineSeries> round_line(const SlopeAgainstShape& figure, double s_low, double s_high);
+// Fig. 11 as `analyze shape` and `reproduce` draw it: the composite points with their error
+// bars, one series per branch (lower, L/r <= 9.657, first), the weighted fits per branch and
+// over both with their 95 % bands over the points' range of S, and the round-grain mean as a
+// level line with its error band. `source` names the database and runs (describe_source).
+PlotSpec shape_plot(const SlopeAgainstShape& figure, std::string title, const std::string& source);
 
 }  // namespace sandpile::analysis::db

@@ -381,29 +381,10 @@ FigureSection reproduce_fig11(const ReproduceContext& ctx,
       "shapes (lack-of-fit F test): both branches {}, lower branch {}. Slopes over sub-ranges "
       "(weighted as above): {}.\n\n",
       both.row.ours, lower.row.ours, sub_ranges.empty() ? "none" : sub_ranges);
-  PlotSpec spec;
-  spec.title = "Slope against shape value (Fig. 11)";
-  spec.x_label = "shape value S";
-  spec.y_label = "slope Φ [deg]";
   std::vector<std::string> ids;
   for (const auto& r : selected.runs) ids.push_back(r.id);
-  spec.caption = db::describe_source(ctx.database, ids) +
-                 "; error bars: s.e. over seeds or within runs, the larger";
-  spec.points = db::branch_series(*figure);
-  const double s_low = 0.0, s_high = shape_peak_value() + 0.01;
-  if (fits.combined.fit) {
-    LineSeries line{
-        fmt::format("fit, both branches: a = {:.0f}", fits.combined.fit->slope), {}, {}, {}, {}};
-    for (double s :
-         {points.empty() ? s_low
-                         : std::min_element(points.begin(), points.end(),
-                                            [](auto&a, auto&b) { return a.shape < b.shape; })
-                               ->shape,
-          s_high})
-      line.x.push_back(s), line.y.push_back(fits.combined.fit->predict(s));
-    spec.lines.push_back(line);
-  }
-  if (auto line = db::round_line(*figure, s_low, s_high)) spec.lines.push_back(*line);
+  const PlotSpec spec = db::shape_plot(*figure, "Slope against shape value (Fig. 11)",
+                                       db::describe_source(ctx.database, ids));
   section.body +=
       ctx.plot(spec, "fig11-slope-vs-shape", "Fig. 11: slope against shape value") + "\n";
   return section;
