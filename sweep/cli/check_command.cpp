@@ -15,6 +15,7 @@
 #include "sweep/cli/commands.hpp"
 #include "sweep/cli/cost_guard.hpp"
 #include "sweep/cli/exit_codes.hpp"
+#include "sweep/cli/subcommand.hpp"
 #include "sweep/scheduler/progress.hpp"
 #include "sweep/store/json_dump.hpp"
 #include "sweep/study/study.hpp"
@@ -193,19 +194,18 @@ void run_check(const CheckOptions& o) {
 }  // namespace
 
 void register_check_command(CLI::App& app) {
-  auto options = std::make_shared<CheckOptions>();
-  auto* cmd = app.add_subcommand(
-      "check",
+  const auto [cmd, options] = add_subcommand_with<CheckOptions>(
+      app, "check",
       "Validate a study file (as run does) and show its runs, those already done, and their "
-      "cost in steps and in wall time");
-  cmd->add_option("study", options->study, "Study file (TOML)")->required();
+      "cost in steps and in wall time",
+      [](const CheckOptions& o) { run_check(o); });
+  add_study_argument(*cmd, options->study);
   cmd->add_option("--db", options->database,
                   "Result store to compare with (opened read-only; never created)");
   cmd->add_flag("--json", options->json, "Print the report as JSON");
   cmd->add_flag("--force", options->force,
                 "Check a study above the input limits (1000 values an axis, 100000 runs), as "
                 "`run --force` runs it");
-  cmd->callback([options] { run_check(*options); });
 }
 
 }  // namespace sandpile::cli

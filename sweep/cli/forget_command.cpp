@@ -11,6 +11,7 @@
 #include "sweep/cli/commands.hpp"
 #include "sweep/cli/exit_codes.hpp"
 #include "sweep/cli/resolve_run.hpp"
+#include "sweep/cli/subcommand.hpp"
 #include "sweep/store/forget.hpp"
 #include "sweep/store/schema.hpp"
 
@@ -74,11 +75,15 @@ void forget(const ForgetOptions& o) {
 }  // namespace
 
 void register_forget_command(CLI::App& app) {
-  auto o = std::make_shared<ForgetOptions>();
-  auto* cmd = app.add_subcommand(
-      "forget",
+  const auto [cmd, o] = add_subcommand_with<ForgetOptions>(
+      app, "forget",
       "Remove a study (with its runs no other study lists) or one run from a store, with all "
-      "their rows, in one transaction; without --yes, only say what would be removed (exit 5)");
+      "their rows, in one transaction; without --yes, only say what would be removed (exit 5)",
+      [](const ForgetOptions& options) {
+        if (options.study.empty() && options.run.empty())
+          throw CLI::RequiredError("forget needs --study NAME or --run PREFIX");
+        forget(options);
+      });
   cmd->add_option("db", o->db, "Result store (SQLite)")->required()->check(CLI::ExistingFile);
   auto* study = cmd->add_option("--study", o->study, "Study name ([study] name)");
   auto* run = cmd->add_option("--run", o->run, "Run id, or a unique prefix of it");
@@ -92,12 +97,6 @@ void register_forget_command(CLI::App& app) {
         "NONEMPTY"));
   }
   cmd->add_flag("--yes", o->yes, "Remove them (without: only list what would be removed)");
-  cmd->callback([o] {
-    if (o->study.empty() && o->run.empty()) {
-      throw CLI::RequiredError("forget needs --study NAME or --run PREFIX");
-    }
-    forget(*o);
-  });
 }
 
 }  // namespace sandpile::cli

@@ -17,6 +17,7 @@
 #include "sweep/cli/exit_codes.hpp"
 #include "sweep/cli/number_checks.hpp"
 #include "sweep/cli/output_path.hpp"
+#include "sweep/cli/subcommand.hpp"
 #include "sweep/cli/summary_json.hpp"
 #include "sweep/scheduler/progress.hpp"
 #include "sweep/scheduler/scheduler.hpp"
@@ -126,14 +127,14 @@ void run(const RunOptions& o) {
 }  // namespace
 
 void register_run_command(CLI::App& app) {
-  auto o = std::make_shared<RunOptions>();
-  auto* cmd = app.add_subcommand(
-      "run",
+  const auto [cmd, o] = add_subcommand_with<RunOptions>(
+      app, "run",
       "Run (or resume) every run of a study not yet done, storing the results in a database. "
       "Exit status 0: every run in scope (the study, or its --shard) done; 1: bad study or "
       "store; 2: usage; 3: some runs failed; 4: some still pending or running elsewhere; 5: "
-      "cost over a week of one core without --force; 128+N: stopped by signal N");
-  cmd->add_option("study", o->study, "Study file (TOML)")->required();
+      "cost over a week of one core without --force; 128+N: stopped by signal N",
+      [](const RunOptions& options) { run(options); });
+  add_study_argument(*cmd, o->study);
   cmd->add_option("--db", o->db, "Result store (SQLite), created when missing (and its folder)")
       ->required();
   default_in_words(cmd->add_option("--threads", o->threads, "Worker threads (default: all cores)"))
@@ -156,7 +157,6 @@ void register_run_command(CLI::App& app) {
       ->check(CLI::Range(1, 86400));
   cmd->add_flag("--json", o->json,
                 "Also the summary as one JSON object on stdout (counts before and after)");
-  cmd->callback([o] { run(*o); });
 }
 
 }  // namespace sandpile::cli

@@ -20,6 +20,7 @@
 #include "sweep/cli/shard_progress.hpp"
 #include "sweep/cli/slurm_client.hpp"
 #include "sweep/cli/slurm_scripts.hpp"
+#include "sweep/cli/subcommand.hpp"
 #include "sweep/cli/submission_log.hpp"
 #include "sweep/store/result_store.hpp"
 #include "sweep/study/study.hpp"
@@ -281,13 +282,13 @@ void submit(const SubmitOptions& o) {
 }  // namespace
 
 void register_submit_command(CLI::App& app) {
-  auto o = std::make_shared<SubmitOptions>();
-  auto* cmd = app.add_subcommand(
-      "submit",
+  const auto [cmd, o] = add_subcommand_with<SubmitOptions>(
+      app, "submit",
       "Run a study on a Slurm cluster: a job array of shards, each into its own store beside "
       "the result store, and a merge job after it. Run again, it resubmits the shards with "
-      "unfinished runs, which resume from their checkpoints");
-  cmd->add_option("study", o->study, "Study file (TOML)")->required()->check(CLI::ExistingFile);
+      "unfinished runs, which resume from their checkpoints",
+      [](const SubmitOptions& options) { submit(options); });
+  add_study_argument(*cmd, o->study)->check(CLI::ExistingFile);
   cmd->add_option("--db", o->db, "Result store the merge job writes (SQLite)")->required();
   default_in_words(cmd->add_option("--shards", o->shards,
                                    "Array tasks, each one shard of the study (default: runs / "
@@ -316,7 +317,6 @@ void register_submit_command(CLI::App& app) {
       cmd->add_option("--ntasks", o->ntasks, "With --mpi: ranks (default: runs + 1, at most 65)"))
       ->check(CLI::Range(2, 100000));
   cmd->add_flag("--dry-run", o->dry_run, "Print the scripts and sbatch commands; submit nothing");
-  cmd->callback([o] { submit(*o); });
 }
 
 }  // namespace sandpile::cli
