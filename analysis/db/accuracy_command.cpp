@@ -143,7 +143,8 @@ const char* error_label(AccuracyKind kind) {
   return "";
 }
 
-// One picture per kind of error; a curve per integrator (and family, when a kind has several),
+// One picture per kind of error; a curve per integrator and contact crossing treatment (and
+// family, when a kind has several),
 // points from coarse to fine step. Reference rows measured against themselves are left out.
 std::map<AccuracyKind, PlotSpec> plots(const AccuracyTable& t, const std::string& caption) {
   std::map<AccuracyKind, PlotSpec> specs;
@@ -171,12 +172,15 @@ std::map<AccuracyKind, PlotSpec> plots(const AccuracyTable& t, const std::string
         continue;
       const double err = row.primary_error(f.kind);
       if (!(err > 0) || !std::isfinite(err) || !(row.cost_s() > 0)) continue;
-      auto [it, fresh] = curves.try_emplace(row.settings.integrator);
+      const std::string curve =
+          row.settings.crossing == "step"
+              ? row.settings.integrator
+              : fmt::format("{}, crossing {}", row.settings.integrator, row.settings.crossing);
+      auto [it, fresh] = curves.try_emplace(curve);
       if (fresh) {
-        order.push_back(row.settings.integrator);
-        it->second.title = families_of_kind[f.kind] > 1
-                               ? fmt::format("{} (family {})", row.settings.integrator, k)
-                               : row.settings.integrator;
+        order.push_back(curve);
+        it->second.title =
+            families_of_kind[f.kind] > 1 ? fmt::format("{} (family {})", curve, k) : curve;
       }
       it->second.x.push_back(row.cost_s());
       it->second.y.push_back(err);

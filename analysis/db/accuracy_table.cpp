@@ -21,7 +21,8 @@ bool is_knob(const std::string& key, const std::string& value) {
   static const std::set<std::string> knobs = {"scene.integrator", "scene.steps_per_contact",
                                               "scene.dt",         "drop.v_rest",
                                               "sleep.speed",      "sleep.time",
-                                              "sleep.wake_speed", "sleep.wake_force"};
+                                              "sleep.wake_speed", "sleep.wake_force",
+                                              "contact.crossing"};
   return knobs.contains(key) || (key == "scene.effects[]" && value == "sleeping");
 }
 
@@ -55,6 +56,7 @@ AccuracySettings settings_of(const AccuracyRun& run) {
   const SceneConfig defaults;
   AccuracySettings s;
   if (const std::string* v = param(run, "scene.integrator")) s.integrator = *v;
+  if (const std::string* v = param(run, "contact.crossing")) s.crossing = *v;
   s.contact_steps = result_or_nan(run, "contact_steps");
   s.capped = result_or_nan(run, "dt_capped") == 1;
   const auto [first, last] = run.params.equal_range("scene.effects[]");
@@ -64,7 +66,7 @@ AccuracySettings settings_of(const AccuracyRun& run) {
   s.sleep_time_s = number_or(run, "sleep.time", defaults.sleep.sleep_time_s);
   s.wake_speed_m_s = number_or(run, "sleep.wake_speed", defaults.sleep.wake_speed_m_s);
   for (const char* key : {"scene.dt", "drop.v_rest", "sleep.speed", "sleep.time",
-                          "sleep.wake_speed", "sleep.wake_force"})
+                          "sleep.wake_speed", "sleep.wake_force", "contact.crossing"})
     if (const std::string* v = param(run, key))
       s.overrides += fmt::format("{}{}={}", s.overrides.empty() ? "" : " ", key, *v);
   if (!s.sleeping && run.grains > 0)

@@ -1,6 +1,7 @@
 // The numbers of `analyze accuracy`: runs grouped into families (the same scene apart from the
 // accuracy knobs: integrator, step, settle threshold, sleeping and its thresholds), and within
-// a family one row per parameter set, measured against the family's most careful set.
+// a family one row per parameter set (the contact's crossing treatment counts as a knob), measured
+// against the family's most careful set.
 //
 // The reference of a family is its set with, in this order of precedence: the finest step
 // (largest t_c/dt actually used), no sleeping, the smallest v_rest, the smallest sleep speed,
@@ -20,8 +21,9 @@ namespace sandpile::analysis::db {
 // The knobs of one parameter set; a value the parameters leave implicit is the engine default.
 struct AccuracySettings {
   std::string integrator = "gear6";
-  double contact_steps = 0;  // t_c/dt actually used (results.contact_steps); NaN when absent
-  bool capped = false;       // the stability bound lowered the automatic step
+  std::string crossing = "step";  // contact.crossing: a treatment of the contact, not a step
+  double contact_steps = 0;       // t_c/dt actually used (results.contact_steps); NaN when absent
+  bool capped = false;            // the stability bound lowered the automatic step
   bool sleeping = false;
   double v_rest_m_s = 0;
   double sleep_speed_m_s = 0, sleep_time_s = 0, wake_speed_m_s = 0;

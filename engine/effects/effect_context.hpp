@@ -29,6 +29,7 @@ struct ForceContext {
   Hook& contact_hook;
   WorkerTeam& team;
   SplitContactScratch& split_contacts;
+  double dt_s;  // the step: how long each evaluation's forces act
 };
 
 template <class Config>

@@ -1,16 +1,20 @@
 // Normal contact force between overlapping disks (Eq. 2–4), with the damping along the
 // normal, i.e. proportional to the overlap rate (SPEC 8.1), not to |ẋ_i − ẋ_j|. Every scene
 // has it. Its law acts in every contact (disk pairs here; platform disks and walls in their
-// own effects); the pairs of moving disks are its own loop.
+// own effects); the pairs of moving disks are its own loop. [contact] may choose another
+// treatment of its onset and release, or the damping as printed (contact_params.hpp); those run
+// through their own loops (variant_contacts.hpp), the default through the ones below.
 #pragma once
 
 #include <string_view>
 #include <vector>
 
 #include "engine/effects/contact_geometry.hpp"
+#include "engine/effects/contact_params.hpp"
 #include "engine/effects/disk_contact.hpp"
 #include "engine/effects/effect_context.hpp"
 #include "engine/effects/split_disk_contacts.hpp"
+#include "engine/effects/variant_contacts.hpp"
 #include "engine/integrate/pair_kind.hpp"
 #include "engine/neighbors/overlapping_pairs.hpp"
 #include "engine/state/material.hpp"
@@ -20,6 +24,20 @@ namespace sandpile {
 struct NormalContact {
   static constexpr std::string_view name = "contact";
   static constexpr bool always_on = true;
+
+  using Params = ContactParams;
+  static constexpr std::string_view table = contact_table;
+  template <class Config>
+  static auto& params(Config& c) {
+    return c.contact;
+  }
+  template <class Table>
+  static void read(Table& t, Params& p) {
+    if (auto k = t.string("crossing", {"step", "resolved"}))
+      p.crossing = *k == "resolved" ? ContactCrossing::resolved : ContactCrossing::step;
+    if (auto k = t.string("damping", {"normal", "printed"}))
+      p.damping = *k == "printed" ? ContactDamping::printed : ContactDamping::normal;
+  }
 
   // F_N = Y ξ − γ m_eff (v_i − v_j)·n. Not clipped at zero, as in the paper and in LAMMPS
   // gran/hooke: the restitution coefficient is then exp(−γ t_c / 2) exactly.
@@ -31,6 +49,14 @@ struct NormalContact {
   // The disk pairs of the Verlet list, through all the scene's pair laws at once.
   template <class Ctx>
   static void add_forces(Ctx& ctx) {
+    if (!ctx.config.contact.is_default()) {
+      with_contact_variant<typename Ctx::Laws>(ctx.config.contact, [&]<class V>() {
+        add_variant_disk_contacts<V>(ctx.world.disks, ctx.spins, ctx.config.material,
+                                     ctx.neighbors.pairs(), ctx.guard, ctx.contact_hook,
+                                     0.5 * ctx.dt_s);
+      });
+      return;
+    }
     if (ctx.team.shares(ctx.neighbors.pairs().size()))
       add_disk_contacts_split<typename Ctx::Laws>(ctx.world.disks, ctx.spins, ctx.config.material,
                                                   ctx.neighbors, ctx.guard, ctx.contact_hook,

@@ -11,6 +11,7 @@
 #include "engine/effects/effect.hpp"
 #include "engine/effects/effect_context.hpp"
 #include "engine/effects/pair_laws.hpp"
+#include "engine/effects/variant_contacts.hpp"
 #include "engine/integrate/pair_kind.hpp"
 #include "engine/neighbors/overlapping_pairs.hpp"
 #include "engine/neighbors/verlet_list.hpp"
@@ -55,6 +56,13 @@ struct PlatformContact {
 
   template <class Ctx>
   static void add_forces(Ctx& ctx) {
+    if (!ctx.config.contact.is_default()) {
+      with_contact_variant<typename Ctx::Laws>(ctx.config.contact, [&]<class V>() {
+        add_variant<V>(ctx.world, ctx.spins, ctx.config.material, ctx.neighbors.platform_pairs(),
+                       ctx.guard, 0.5 * ctx.dt_s);
+      });
+      return;
+    }
     add<typename Ctx::Laws>(ctx.world, ctx.spins, ctx.config.material,
                             ctx.neighbors.platform_pairs(), ctx.guard);
   }
@@ -77,6 +85,30 @@ struct PlatformContact {
       guard.check(reach - dist, d.radius[i], pr[q], i, -1);
       add_fixed_contact<Laws>(d, spins, mat, i, apart ? dx / dist : 0.0, apart ? dy / dist : 1.0,
                               reach - dist);
+    }
+  }
+
+  // As add, under a contact variant (contact_variant.hpp).
+  template <class V>
+  static void add_variant(World& w, typename V::SpinState& spins, const Material& mat,
+                          const PlatformPairList& pairs, OverlapGuard& guard,
+                          double half_window_s) {
+    auto& d = w.disks;
+    const auto& px = w.platform->x();
+    const auto& pr = w.platform->radius();
+    for (std::size_t p = 0; p < pairs.size(); ++p) {
+      const auto i = pairs.disk[p];
+      const auto q = static_cast<std::size_t>(pairs.platform[p]);
+      const double dx = d.position(0, i) - px[q], dy = d.position(1, i);
+      const double reach = d.radius[i] + pr[q] + variant_margin<V>(d, i, half_window_s);
+      const double dist2 = dx * dx + dy * dy;
+      if (dist2 >= reach * reach) continue;
+      const double dist = std::sqrt(dist2);
+      const bool apart = dist > 1e-12 * reach;
+      guard.check(d.radius[i] + pr[q] - dist, d.radius[i], pr[q], i, -1);
+      add_variant_fixed_contact<V>(d, spins, mat, i, apart ? dx / dist : 0.0,
+                                   apart ? dy / dist : 1.0, d.radius[i] + pr[q] - dist,
+                                   half_window_s);
     }
   }
 

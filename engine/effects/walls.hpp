@@ -10,6 +10,7 @@
 #include "engine/effects/effect_context.hpp"
 #include "engine/effects/guarded_slices.hpp"
 #include "engine/effects/pair_laws.hpp"
+#include "engine/effects/variant_contacts.hpp"
 #include "engine/integrate/pair_kind.hpp"
 #include "engine/state/disk_range.hpp"
 #include "engine/state/world.hpp"
@@ -41,6 +42,13 @@ struct Walls {
 
   template <class Ctx>
   static void add_forces(Ctx& ctx) {
+    if (!ctx.config.contact.is_default()) {
+      with_contact_variant<typename Ctx::Laws>(ctx.config.contact, [&]<class V>() {
+        add_variant<V>(ctx.world, ctx.spins, ctx.config.material, ctx.config.walls, ctx.guard,
+                       ctx.disks, 0.5 * ctx.dt_s);
+      });
+      return;
+    }
     for_guarded_slices(ctx.team, ctx.disks, ctx.guard, [&](const auto& disks, OverlapGuard& g) {
       add<typename Ctx::Laws>(ctx.world, ctx.spins, ctx.config.material, ctx.config.walls, g,
                               disks);
@@ -64,6 +72,31 @@ struct Walls {
       if (x > walls.width_m - r) {
         guard.check(x - (walls.width_m - r), r, r, i, -1);
         add_fixed_contact<Laws>(d, spins, mat, i, -1.0, 0.0, x - (walls.width_m - r));
+      }
+    });
+  }
+
+  // As add, under a contact variant (contact_variant.hpp), on one thread.
+  template <class V, class Range>
+  static void add_variant(World& w, typename V::SpinState& spins, const Material& mat,
+                          const WallParams& walls, OverlapGuard& guard, const Range& range,
+                          double half_window_s) {
+    auto& d = w.disks;
+    for_each_disk(range, [&](std::int32_t i) {
+      const double r = d.radius[i], x = d.position(0, i), y = d.position(1, i);
+      const double margin = variant_margin<V>(d, i, half_window_s);
+      if (y < r + margin) {
+        guard.check(r - y, r, r, i, -1);
+        add_variant_fixed_contact<V>(d, spins, mat, i, 0.0, 1.0, r - y, half_window_s);
+      }
+      if (x < r + margin) {
+        guard.check(r - x, r, r, i, -1);
+        add_variant_fixed_contact<V>(d, spins, mat, i, 1.0, 0.0, r - x, half_window_s);
+      }
+      if (x > walls.width_m - r - margin) {
+        guard.check(x - (walls.width_m - r), r, r, i, -1);
+        add_variant_fixed_contact<V>(d, spins, mat, i, -1.0, 0.0, x - (walls.width_m - r),
+                                     half_window_s);
       }
     });
   }

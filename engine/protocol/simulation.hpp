@@ -165,8 +165,8 @@ class Simulation final : public Runner {
     auto hook = contact_hook_of(states_, world_);
     using Ctx = ForceContext<Laws, SceneConfig, decltype(moving_disks()), decltype(moving_grains()),
                              decltype(hook)>;
-    Ctx ctx{world_,         spins_,          config_, neighbors_, guard_,
-            moving_disks(), moving_grains(), hook,    *team_,     split_contacts_};
+    Ctx ctx{world_,          spins_, config_, neighbors_,      guard_,          moving_disks(),
+            moving_grains(), hook,   *team_,  split_contacts_, integrator_.dt()};
     fold_forces<S>(ctx);
     throw_if_tripped(guard_, steps_, world_.time_s);
   }

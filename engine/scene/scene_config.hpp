@@ -69,6 +69,7 @@ struct SceneConfig {
   double skin_fraction = 0.1;  // Verlet skin as a fraction of the mean disk diameter
   std::uint64_t seed = 1;
   Material material;
+  ContactParams contact;
   GrainParams grain;
   PlatformParams platform;
   WallParams walls;

@@ -5,6 +5,7 @@
 #include <map>
 #include <stdexcept>
 
+#include "engine/effects/contact_params.hpp"
 #include "engine/scene/scene_file.hpp"
 #include "engine/state/grain_geometry.hpp"
 #include "sweep/study/canonical_json.hpp"
@@ -57,6 +58,20 @@ void check_derived_inputs(const SweepPlan& plan, const DerivedRules& derived,
                          "scene's material.density is the reference density)");
 }
 
+// The table a run is named by: the scene's, without the [contact] options set to their
+// defaults (and without [contact] if nothing is left in it), so that a study that names the
+// default treatment runs the same runs, with the same ids, as one from before the options.
+toml::table identity_table(const toml::table& table) {
+  const auto* contact = table.get_as<toml::table>(contact_table);
+  if (!contact) return table;
+  toml::table out = table;
+  auto& c = *out.get_as<toml::table>(contact_table);
+  for (const auto& [key, value] : contact_option_defaults)
+    if (const auto* s = c.get_as<std::string>(key); s && s->get() == value) c.erase(key);
+  if (c.empty()) out.erase(contact_table);
+  return out;
+}
+
 }  // namespace
 
 std::vector<RunPlan> expand_runs(const SweepPlan& plan, const DerivedRules& derived,
@@ -89,7 +104,7 @@ std::vector<RunPlan> expand_runs(const SweepPlan& plan, const DerivedRules& deri
         set_scene_key(table, "material", "density", toml::value<double>(density));
         run.scene = parse_run(table, run.label, line, source);
       }
-      run.params_json = canonical_json(table);
+      run.params_json = canonical_json(identity_table(table));
       run.id = run_id(run.params_json, model_version_of(run.scene.effects));
       const auto [it, fresh] = labels_by_id.emplace(run.id, run.label);
       if (!fresh)

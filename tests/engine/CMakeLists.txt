@@ -4,6 +4,7 @@
 sandpile_add_test(test_engine
   SOURCES
     effects/test_collision.cpp
+    effects/test_contact_options.cpp
     effects/test_effect_list.cpp
     effects/test_new_effects.cpp
     effects/test_sleeping.cpp

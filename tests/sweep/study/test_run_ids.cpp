@@ -71,6 +71,25 @@ name = "b"
   EXPECT_EQ(sorted_ids(a), sorted_ids(b));
 }
 
+// The contact options (engine/effects/contact_params.hpp) came after thousands of stored runs:
+// naming their defaults must keep those runs' ids, and another value is another scene.
+TEST(RunIds, TheDefaultContactTreatmentKeepsTheIdAndAnotherChangesIt) {
+  const auto plain = load(inline_study("s", "[sweep]\nseeds = [1, 2]\n"));
+  const auto named = load(inline_study(
+      "s", "[contact]\ncrossing = \"step\"\ndamping = \"normal\"\n[sweep]\nseeds = [1, 2]\n"));
+  const auto swept = load(inline_study(
+      "s", "[sweep]\n\"contact.crossing\" = [\"step\", \"resolved\"]\nseeds = [1, 2]\n"));
+  const auto printed =
+      load(inline_study("s", "[contact]\ndamping = \"printed\"\n[sweep]\nseeds = [1, 2]\n"));
+  EXPECT_EQ(sorted_ids(named), sorted_ids(plain));
+  ASSERT_EQ(swept.runs.size(), 4u);
+  EXPECT_TRUE(contains_all(ids(swept), ids(plain)));
+  const auto swept_ids = ids(swept), plain_ids = ids(plain);
+  EXPECT_EQ(std::set<std::string>(swept_ids.begin(), swept_ids.end()).size(), 4u);
+  for (const auto& id : ids(printed))
+    EXPECT_EQ(std::count(plain_ids.begin(), plain_ids.end(), id), 0);
+}
+
 TEST(RunIds, AddingAnAxisValueKeepsTheExistingIds) {
   const auto before =
       load(inline_study("s", "[sweep]\n\"grain.L_over_r\" = [2.5, 4]\nseeds = [1, 2]\n"));
