@@ -66,8 +66,11 @@ struct Table {
   std::vector<std::vector<double>> values;
 };
 
-Table compute(const GoldenCase& gc, const std::vector<int>& asleep_check) {
-  auto runner = make_runner(parse_scene_file(golden_dir() + "/scenes/" + gc.name + ".toml"));
+Table compute(const GoldenCase& gc, const std::vector<int>& asleep_check,
+              ContactCrossing crossing = ContactCrossing::step) {
+  auto scene = parse_scene_file(golden_dir() + "/scenes/" + gc.name + ".toml");
+  scene.contact.crossing = crossing;
+  auto runner = make_runner(scene);
   runner->advance(gc.steps);
   const auto& d = runner->world().disks;
   const Spins* spins = runner->spins();
@@ -173,6 +176,31 @@ TEST_P(GoldenForces, MatchTheStoredTable) {
     }
   }
   EXPECT_TRUE(any_force) << path << ": a table of zero forces pins nothing";
+}
+
+// Every tabled contact is far inside its overlap at the scenes' step of 1e-9 s, so resolving
+// the onset and release inside the step (engine/effects/contact_params.hpp) leaves its force as
+// it is. Only the spokes of a composite grain change: their disks just touch at rest (overlap 0
+// to rounding), and the resolved law gives them a fraction of a force of about 1e-13 N, which
+// moves the tabled sums by less than 1e-7 of the column's largest force.
+TEST_P(GoldenForces, HoldWithTheCrossingResolved) {
+  const auto& gc = GetParam();
+  const auto n = make_runner(parse_scene_file(golden_dir() + "/scenes/" + gc.name + ".toml"))
+                     ->world()
+                     .disks.size();
+  const Table step = compute(gc, untabled(gc, n));
+  const Table resolved = compute(gc, untabled(gc, n), ContactCrossing::resolved);
+  ASSERT_EQ(resolved.keys, step.keys);
+  std::vector<double> scale;
+  for (std::size_t r = 0; r < step.keys.size(); ++r) {
+    scale.resize(std::max(scale.size(), step.values[r].size()), 0.0);
+    for (std::size_t c = 0; c < step.values[r].size(); ++c)
+      scale[c] = std::max(scale[c], std::abs(step.values[r][c]));
+  }
+  for (std::size_t r = 0; r < step.keys.size(); ++r)
+    for (std::size_t c = 0; c < step.values[r].size(); ++c)
+      EXPECT_NEAR(resolved.values[r][c], step.values[r][c], 1e-7 * scale[c])
+          << gc.name << ": " << step.keys[r] << " column " << c;
 }
 
 INSTANTIATE_TEST_SUITE_P(Configurations, GoldenForces, ::testing::ValuesIn(cases()),

@@ -147,6 +147,38 @@ TEST(AnalyzeAccuracy, FinestRunIsTheReferenceAndTheErrorsAreMeasuredAgainstIt) {
   EXPECT_EQ(table->families[capped.family].kind, AccuracyKind::slope);
 }
 
+// The contact's crossing treatment is a knob, like the step: restitution probes that differ only
+// in it are one family, with a row for each treatment at each step.
+TEST(AnalyzeAccuracy, BothCrossingTreatmentsAreRowsOfOneFamily) {
+  std::vector<AccuracyRun> runs;
+  for (const char* crossing : {"", "resolved"})
+    for (const double steps : {20.0, 40.0}) {
+      AccuracyRun r;
+      r.id = fmt::format("p-{}-{}", crossing, steps);
+      r.params = {{"scene.model", "disk"},
+                  {"scene.integrator", "verlet"},
+                  {"scene.steps_per_contact", fmt::format("{}", steps)},
+                  {"run.until", "0.004"},
+                  {"body[0].r", "0.0015"}};
+      if (*crossing) r.params.emplace("contact.crossing", crossing);
+      r.results = {{"contact_steps", steps},
+                   {"dt_capped", 0},
+                   {"restitution_error_abs_mean", *crossing ? 0.5 / steps : 1 / steps}};
+      r.samples = {{0.004, {0.0, 0.003}, {0.0, 0.0}}};
+      runs.push_back(r);
+    }
+  auto table = accuracy_table(runs);
+  ASSERT_TRUE(table) << table.error().message;
+  ASSERT_EQ(table->families.size(), 1u);
+  EXPECT_EQ(table->families[0].kind, AccuracyKind::restitution);
+  ASSERT_EQ(table->families[0].rows.size(), 4u);
+  const AccuracyRow& resolved = row_of(*table, runs, "p-resolved-20");
+  EXPECT_EQ(resolved.settings.crossing, "resolved");
+  EXPECT_EQ(resolved.settings.overrides, "contact.crossing=resolved");
+  EXPECT_DOUBLE_EQ(resolved.restitution_error, 0.025);
+  EXPECT_EQ(row_of(*table, runs, "p--20").settings.crossing, "step");
+}
+
 std::string analyze_accuracy(const std::filesystem::path& db) {
   std::FILE* out = std::tmpfile();
   std::FILE* err = std::tmpfile();
