@@ -47,6 +47,13 @@ struct EdgeRemoval {
   static void end_drop(const State& loss, Stage&, GrainLoss& tally) {
     tally = loss;
   }
+  // Inside a drop, the tally so far (between drops it is begun afresh).
+  template <class St, class Archive>
+  static void describe_drop(St& loss, Archive& a) {
+    a.value(loss.grains);
+    a.value(loss.mass_kg);
+    a.value(loss.dropped_grain);
+  }
 
   // Flags the grains to remove.
   static std::vector<bool> fallen(const World& w) {

@@ -43,6 +43,8 @@
 //   begin_drop(state, stage, drop, grain), end_drop(state, stage, GrainLoss&)
 //   settle_refused(state, stage) -> bool  the drop may not end yet although all is at rest
 //   describe(state, archive)          its part of a checkpoint; restored(state, stage) after
+//   describe_drop(state, archive)     what a checkpoint inside a drop adds (read after
+//                                     restored): what lasts only while a drop runs
 //   revision                          static constexpr int (1 if absent): raised when its law
 //                                     changes results; it enters the ids of runs that use it
 #pragma once

@@ -6,6 +6,7 @@
 
 #include <cstdint>
 #include <limits>
+#include <utility>
 #include <vector>
 
 #include "engine/effects/contact_geometry.hpp"
@@ -107,6 +108,29 @@ class SleepState {
   // the sleeping benchmark compares the two.
   void restored(World& w, Spins* spins);
   void rebuild_lists(const World& w);
+  // What a checkpoint inside a drop holds beyond grain_asleep() and quiet_since(), read after
+  // restored(): the awake lists in their order (the order of the neighbour searches), the
+  // holds, the refresh of this drop. S is SleepState or const SleepState. With a sleep speed
+  // of 0 the lists read are dropped, as restored() woke every grain.
+  template <class S, class Archive>
+  static void describe_drop(S& s, Archive& a) {
+    a.tag(0x534C4550u);  // "SLEP"
+    auto awake_disks = s.awake_disks_;
+    auto awake_grains = s.awake_grains_;
+    auto held = s.held_;
+    a.vector(awake_disks);
+    a.vector(awake_grains);
+    a.vector(held);
+    a.value(s.wakes_);
+    a.value(s.refresh_due_);
+    a.value(s.awake_until_);
+    if constexpr (!Archive::saving) {
+      if (s.params_.sleep_speed_m_s == 0) return;
+      s.awake_disks_ = std::move(awake_disks);
+      s.awake_grains_ = std::move(awake_grains);
+      s.held_ = std::move(held);
+    }
+  }
 
  private:
   void wake_request(std::int32_t disk, const World& w);
@@ -137,7 +161,7 @@ class SleepState {
   VerletList support_pairs_{0.0};  // wake_unbalanced's own full pair search
   std::int64_t check_steps_ = 1;
   bool refresh_due_ = false;  // this drop ends with a refresh
-  // Not checkpointed: every drop ends by clearing it.
+  // Checkpointed only inside a drop: every drop ends by clearing it.
   double awake_until_ = -std::numeric_limits<double>::infinity();
 };
 

@@ -109,6 +109,11 @@ struct Sleeping {
   static void restored(State& s, Stage& st) {
     s.restored(st.world(), st.spins());
   }
+  // Inside a drop, also the awake lists in their order, the holds and the refresh.
+  template <class St, class Archive>
+  static void describe_drop(St& s, Archive& a) {
+    State::describe_drop(s, a);
+  }
 };
 
 }  // namespace sandpile

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <unordered_map>
+#include <utility>
 
 #include "engine/measure/drop_record.hpp"
 #include "engine/measure/heap_measures.hpp"
@@ -34,6 +35,13 @@ class DropMeasurement {
   // run's checkpoint.
   const DropRecord& previous() const { return previous_; }
   void set_previous(const DropRecord& r) { previous_ = r; }
+  // The grain centres begin_event took, by grain id: part of a checkpoint inside a drop.
+  const std::unordered_map<std::int64_t, Eigen::Vector2d>& centres_before() const {
+    return before_;
+  }
+  void set_centres_before(std::unordered_map<std::int64_t, Eigen::Vector2d> c) {
+    before_ = std::move(c);
+  }
 
   // Measures the state without an event (e.g. a synthetic heap).
   DropRecord measure(const World& world);

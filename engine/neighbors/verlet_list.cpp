@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "engine/parallel/worker_team.hpp"
+#include "engine/state/byte_codec.hpp"
 
 namespace sandpile {
 
@@ -248,6 +249,36 @@ void VerletList::add_woken(const World& world, bool with_platform,
     if (with_platform && world.platform) add_platform_pairs(world, k);
   }
   for (const auto k : woken) woken_flag_[static_cast<std::size_t>(k)] = 0;
+}
+
+template <class V, class Archive>
+void VerletList::describe(V& v, Archive& a) {
+  a.tag(0x5645524Cu);  // "VERL"
+  a.value(v.valid_);
+  a.value(v.finite_);
+  a.value(v.rebuilds_);
+  a.eigen(v.reference_);
+  a.vector(v.pairs_.first);
+  a.vector(v.pairs_.second);
+  a.vector(v.pairs_.effective_mass);
+  a.vector(v.platform_pairs_.disk);
+  a.vector(v.platform_pairs_.platform);
+  a.vector(v.cell_start_);
+  a.vector(v.cell_disks_);
+  a.vector(v.disk_cell_);
+  a.value(v.nx_);
+  a.value(v.ny_);
+}
+
+void VerletList::save(ByteWriter& out) const {
+  SaveArchive a(out);
+  describe(*this, a);
+}
+
+void VerletList::load(ByteReader& in) {
+  LoadArchive a(in);
+  describe(*this, a);
+  ++pairs_version_;  // the pairs changed under any copy of their layout this list had
 }
 
 template bool VerletList::update(const World&, bool, const AllDisks&, WorkerTeam*);

@@ -72,6 +72,13 @@ class VerletList {
   double skin() const { return skin_; }
   // False when the last update() met a NaN or infinite position.
   bool positions_finite() const { return finite_; }
+  // Its state, for a checkpoint taken inside a drop (engine/protocol/simulation_state.hpp):
+  // the lists and the grid of the last build, so that the pairs keep their order (the order
+  // of the force sums) and the next rebuild comes at the same step. Between drops the lists
+  // are built afresh anyway, as every new grain forces a build.
+  void save(class ByteWriter& out) const;
+  void load(class ByteReader& in);
+
   // Heap bytes held by the lists and the cell grid.
   std::size_t memory_bytes() const {
     return sizeof(double) * static_cast<std::size_t>(reference_.size()) +
@@ -94,6 +101,8 @@ class VerletList {
   // Adds (k, j) for the disks j in k's cell and the eight around it for which want(j) holds.
   template <class Want>
   void search_around(const World& world, std::int32_t k, Want&& want);
+  template <class V, class Archive>
+  static void describe(V& v, Archive& a);
 
   double skin_;
   bool valid_ = false;

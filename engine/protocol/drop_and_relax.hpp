@@ -2,7 +2,11 @@
 // until every disk has been slower than v_rest for the settle window (and no effect refuses
 // the end, as sleeping does while sleepers are not held up), or until the time cap. Sim is a
 // Simulation<S>; the protocol uses only its drop interface (place_grain, step, settle_refused,
-// end_drop) and what it shows of its state.
+// end_drop, the drop's cursor and cut request) and what it shows of its state.
+//
+// A drop may be cut short between two steps (Runner::cut_drops_on): everything the loop keeps
+// is in the simulation's DropCursor, so the next call continues from that step, in this process
+// or after a checkpoint, and ends the drop with the bits of one never cut.
 #pragma once
 
 #include <algorithm>
@@ -10,7 +14,9 @@
 #include <cmath>
 #include <cstdint>
 
+#include "engine/protocol/drop_cursor.hpp"
 #include "engine/protocol/runner.hpp"
+#include "engine/protocol/stop_poll.hpp"
 #include "engine/scene/scene_config.hpp"
 #include "engine/state/disk_range.hpp"
 
@@ -20,49 +26,85 @@ struct DropAndRelax {
   template <class Sim>
   static DropEvent run(Sim& s, const DropParams& dp) {
     const auto wall0 = std::chrono::steady_clock::now();
-    DropEvent ev;
-    const auto grain = s.place_grain(heap_top(s.world()));
-    ev.drop = s.drops_done();
-    const double budget = s.energy_budget();
+    auto& under_way = s.drop_cursor();
+    if (!under_way) under_way = release(s);
+    DropCursor& c = *under_way;
+    StopPoll poll(s.cut_request());
     const auto check_steps = std::max<std::int64_t>(1, std::llround(dp.check_interval_s / s.dt()));
-    const double t0 = s.world().time_s;
-    const auto steps0 = s.steps();
-    double quiet_since = -1;
-    while (s.world().time_s - t0 < dp.max_time_s) {
-      for (std::int64_t k = 0; k < check_steps; ++k) {
+    bool settled = false;
+    // A drop cut inside a rest-check interval finishes that interval before the cap is asked.
+    while (c.batch_steps > 0 || s.world().time_s - c.release_time_s < dp.max_time_s) {
+      for (; c.batch_steps < check_steps; ++c.batch_steps) {
+        if (poll.stop()) return cut(s, c, wall0);
         s.step();
-        ev.disk_steps += static_cast<double>(s.moving_disks().size());
+        c.disk_steps += static_cast<double>(s.moving_disks().size());
       }
-      s.check_energy(budget);
+      c.batch_steps = 0;
+      s.check_energy(c.energy_budget_j);
       const double fastest = max_speed(s);
       if (s.watcher())
-        s.watcher()({ev.drop, s.world().time_s - t0, s.steps() - steps0, fastest, false});
+        s.watcher()({c.drop, s.world().time_s - c.release_time_s, s.steps() - c.release_step,
+                     fastest, false});
       if (fastest < dp.v_rest_m_s) {
-        if (quiet_since < 0) quiet_since = s.world().time_s;
-        if (s.world().time_s - quiet_since >= dp.settle_window_s) {
+        if (c.quiet_since_s < 0) c.quiet_since_s = s.world().time_s;
+        if (s.world().time_s - c.quiet_since_s >= dp.settle_window_s) {
           if (s.settle_refused()) {
-            quiet_since = -1;
+            c.quiet_since_s = -1;
             continue;
           }
-          ev.settled = true;
+          settled = true;
           break;
         }
       } else {
-        quiet_since = -1;
+        c.quiet_since_s = -1;
       }
     }
-    const auto loss = s.end_drop(grain);
-    ev.settle_time_s = (ev.settled ? quiet_since : s.world().time_s) - t0;
-    ev.steps = s.steps() - steps0;
+    const DropCursor done = c;
+    under_way.reset();
+    DropEvent ev;
+    ev.drop = done.drop;
+    ev.settled = settled;
+    ev.disk_steps = done.disk_steps;
+    const auto loss = s.end_drop(done.grain);
+    ev.settle_time_s = (settled ? done.quiet_since_s : s.world().time_s) - done.release_time_s;
+    ev.steps = s.steps() - done.release_step;
     ev.grains_lost = loss.grains;
     ev.mass_lost_kg = loss.mass_kg;
     ev.new_grain = loss.dropped_grain;
-    ev.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
-    if (s.watcher()) s.watcher()({ev.drop, s.world().time_s - t0, ev.steps, max_speed(s), true});
+    ev.wall_s = done.wall_s + seconds_since(wall0);
+    if (s.watcher())
+      s.watcher()({ev.drop, s.world().time_s - done.release_time_s, ev.steps, max_speed(s), true});
     return ev;
   }
 
  private:
+  // The release of a new grain: the drop's start.
+  template <class Sim>
+  static DropCursor release(Sim& s) {
+    DropCursor c;
+    c.grain = s.place_grain(heap_top(s.world()));
+    c.drop = s.drops_done();
+    c.energy_budget_j = s.energy_budget();
+    c.release_time_s = s.world().time_s;
+    c.release_step = s.steps();
+    return c;
+  }
+
+  template <class Sim>
+  static DropEvent cut(const Sim& s, DropCursor& c, std::chrono::steady_clock::time_point wall0) {
+    c.wall_s += seconds_since(wall0);
+    DropEvent ev;
+    ev.drop = c.drop;
+    ev.cut = true;
+    ev.steps = s.steps() - c.release_step;
+    ev.disk_steps = c.disk_steps;
+    return ev;
+  }
+
+  static double seconds_since(std::chrono::steady_clock::time_point t0) {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  }
+
   // The highest point of the heap and the platform, m: the new grain is released above it.
   static double heap_top(const World& w) {
     const auto& d = w.disks;

@@ -207,5 +207,11 @@ void describe_states(States& states, Archive& a) {
     if constexpr (requires { E::describe(state, a); }) E::describe(state, a);
   });
 }
+template <class States, class Archive>
+void describe_drop_states(States& states, Archive& a) {
+  states.each([&]<class E>(auto& state) {
+    if constexpr (requires { E::describe_drop(state, a); }) E::describe_drop(state, a);
+  });
+}
 
 }  // namespace sandpile

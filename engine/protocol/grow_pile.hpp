@@ -19,14 +19,19 @@ struct GrownDrop {
 };
 
 struct GrowLimits {
-  std::int64_t drops = 0;  // drop events to make in this call
-  // Polled before each drop; the drop under way always completes. Empty: never.
+  std::int64_t drops = 0;  // drop events to make in this call, the one under way included
+  // Polled before each drop, and with cut_drops inside it too. Empty: never.
   std::function<bool()> stop_requested;
+  // A stop request cuts the drop under way (Runner::cut_drops_on) rather than waiting for its
+  // end: the runner is then left inside the drop, and measure holds the heap before it.
+  bool cut_drops = false;
 };
 
 // Makes up to limits.drops drop events: per drop Runner::drop_one, measure's record of it, and
-// after_drop. Returns the number made, fewer than limits.drops only on a stop request. Throws
-// InstabilityError from the engine, and whatever after_drop throws.
+// after_drop. A drop the runner has under way (a cut one, or one restored from a checkpoint
+// inside a drop, with measure's begin_event state restored too) is finished first. Returns the
+// number made, fewer than limits.drops only on a stop request. Throws InstabilityError from
+// the engine, and whatever after_drop throws.
 std::int64_t grow_pile(Runner& runner, DropMeasurement& measure, const GrowLimits& limits,
                        const std::function<void(const GrownDrop&)>& after_drop);
 

@@ -26,6 +26,8 @@ struct DropEvent {
   double mass_lost_kg = 0;
   std::int32_t new_grain = -1;  // index of the dropped grain after the event (−1 if it was lost)
   double disk_steps = 0;        // Σ over steps of the disks integrated (all, or the awake ones)
+  bool cut = false;  // stopped before its end (Runner::cut_drops_on): only drop, steps and
+                     // disk_steps so far are set, and the next drop_one() continues it
 };
 
 // Where a drop event stands while it integrates, for a progress display. The event's course
@@ -52,8 +54,14 @@ class Runner {
 
   // Integrates n steps (explicit-body protocol). Throws InstabilityError.
   virtual void advance(std::int64_t n) = 0;
-  // One drop-and-relax event (SPEC 4). Throws InstabilityError.
+  // One drop-and-relax event (SPEC 4), or the rest of the one under way. Throws
+  // InstabilityError.
   virtual DropEvent drop_one() = 0;
+  // From now on drop_one() asks `stop` about every 10 ms of wall time and, once it holds,
+  // returns between two steps with the event marked cut; the drop is then under way until a
+  // later drop_one() ends it. An empty function (the default) never cuts.
+  virtual void cut_drops_on(std::function<bool()> stop) = 0;
+  virtual bool drop_under_way() const = 0;
   // Called within drop_one at every rest check (every drop.check_interval of simulated time)
   // and once at its end; an empty function watches nothing.
   virtual void watch_drops(DropWatcher watcher) = 0;
@@ -73,8 +81,9 @@ class Runner {
   // Heap bytes of the state, integrator history and neighbour lists (for memory per disk).
   virtual std::size_t memory_bytes() const = 0;
 
-  // The full engine state between drop events, as bytes. restore() on a runner made from the
-  // same scene continues bit-identically to a run that was never interrupted (same build).
+  // The full engine state, between drop events or inside a cut one, as bytes. restore() on a
+  // runner made from the same scene continues bit-identically to a run that was never
+  // interrupted (same build), the drop under way included.
   virtual std::vector<std::byte> checkpoint() const = 0;
   virtual void restore(std::span<const std::byte> state) = 0;
 };

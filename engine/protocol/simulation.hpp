@@ -7,13 +7,16 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <memory>
+#include <optional>
 #include <vector>
 
 #include "engine/effects/grain_loss.hpp"
 #include "engine/effects/split_disk_contacts.hpp"
 #include "engine/parallel/worker_team.hpp"
 #include "engine/protocol/drop_and_relax.hpp"
+#include "engine/protocol/drop_cursor.hpp"
 #include "engine/protocol/drop_placement.hpp"
 #include "engine/protocol/effect_folds.hpp"
 #include "engine/protocol/effect_states.hpp"
@@ -73,6 +76,8 @@ class Simulation final : public Runner {
   }
 
   DropEvent drop_one() override { return DropAndRelax::run(*this, config_.drop); }
+  void cut_drops_on(std::function<bool()> stop) override { cut_request_ = std::move(stop); }
+  bool drop_under_way() const override { return drop_.has_value(); }
   void watch_drops(DropWatcher watcher) override { watcher_ = std::move(watcher); }
   using Runner::set_threads;
   void set_threads(int threads, std::size_t min_share) override {
@@ -126,6 +131,8 @@ class Simulation final : public Runner {
     return tally;
   }
   const DropWatcher& watcher() const { return watcher_; }
+  std::optional<DropCursor>& drop_cursor() { return drop_; }
+  const std::function<bool()>& cut_request() const { return cut_request_; }
   template <class E>
   const StateOf<E>& state_of() const {
     return states_.template of<E>();
@@ -189,7 +196,9 @@ class Simulation final : public Runner {
   EffectStates<S> states_;
   std::int64_t steps_ = 0;
   std::int64_t drops_ = 0;
-  DropWatcher watcher_;  // a progress display, if any; called once per rest check
+  std::optional<DropCursor> drop_;  // the drop under way, between two of its steps
+  DropWatcher watcher_;             // a progress display, if any; called once per rest check
+  std::function<bool()> cut_request_;
   std::unique_ptr<WorkerTeam> team_ = std::make_unique<WorkerTeam>(1);
   SplitContactScratch split_contacts_;
 };

@@ -1,5 +1,5 @@
-// The state of a Simulation<S> between drop events, described once (describe) and used in
-// both directions: checkpoint() writes it, restore() reads it back and continues
+// The state of a Simulation<S> between drop events or inside one, described once (describe)
+// and used in both directions: checkpoint() writes it, restore() reads it back and continues
 // bit-identically on the same build. Also what the state costs in memory.
 #pragma once
 
@@ -13,6 +13,7 @@
 #include <type_traits>
 #include <vector>
 
+#include "engine/protocol/drop_cursor.hpp"
 #include "engine/protocol/effect_states.hpp"
 #include "engine/state/byte_codec.hpp"
 #include "engine/state/rng.hpp"
@@ -20,31 +21,40 @@
 namespace sandpile {
 
 struct SimulationState {
-  // "SPK2": the state opens with the names of the scene's effects. "SPK1", the states written
-  // before them, gave only their number; such a state still restores where the number agrees.
+  // "SPK2": a state between drops, opening with the names of the scene's effects. "SPK1", the
+  // states written before them, gave only their number; such a state still restores where the
+  // number agrees. "SPK3": a state inside a drop, SPK2's fields and then the drop's own
+  // (describe_drop).
   static constexpr std::uint32_t tag = 0x53504B32u;
   static constexpr std::uint32_t tag_counted = 0x53504B31u;
+  static constexpr std::uint32_t tag_in_drop = 0x53504B33u;
 
   template <class Sim>
   static std::vector<std::byte> save(const Sim& s) {
     ByteWriter out;
-    out.tag(tag);
+    out.tag(s.drop_ ? tag_in_drop : tag);
     out.vector(joined_names<Sim>());
     SaveArchive a(out);
     describe(s, a);
+    if (s.drop_) describe_drop(s, a);
     return out.take();
   }
 
   template <class Sim>
   static void load(Sim& s, std::span<const std::byte> bytes) {
     ByteReader in(bytes);
-    check_effects<Sim>(in);
+    const bool in_drop = check_effects<Sim>(in) == tag_in_drop;
     LoadArchive a(in);
     describe(s, a);
     typename Sim::Stage stage(s);
     restored_hooks(s.states_, stage);
+    if (in_drop) {
+      describe_drop(s, a);
+    } else {
+      s.drop_.reset();
+      s.neighbors_.invalidate();
+    }
     if (!in.done()) throw std::runtime_error("checkpoint: trailing bytes");
-    s.neighbors_.invalidate();
   }
 
   // Heap bytes of the state, the integrator history and the neighbour lists.
@@ -86,6 +96,17 @@ struct SimulationState {
     describe_states(s.states_, a);
   }
 
+  // What lasts only while a drop runs: the drop loop's cursor, the neighbour lists (which
+  // between drops every new grain rebuilds) and the effects' drop state. Read after the
+  // effects' restored hooks, which rebuild what they derive from describe's fields.
+  template <class Sim, class Archive>
+  static void describe_drop(Sim& s, Archive& a) {
+    if constexpr (!Archive::saving) s.drop_.emplace();
+    DropCursor::describe(*s.drop_, a);
+    a.object(s.neighbors_);
+    describe_drop_states(s.states_, a);
+  }
+
   // "gravity,contact,springs": the effects of the scene, in list order.
   template <class Sim>
   static std::vector<char> joined_names() {
@@ -96,15 +117,17 @@ struct SimulationState {
     }
     return out;
   }
+  // Returns the state's tag.
   template <class Sim>
-  static void check_effects(ByteReader& in) {
+  static std::uint32_t check_effects(ByteReader& in) {
     const auto t = in.value<std::uint32_t>();
     if (t == tag_counted) {
       if (in.value<std::uint32_t>() != Sim::Scene::names.size())
         throw std::runtime_error("checkpoint: effects differ from the scene");
-      return;
+      return t;
     }
-    if (t != tag) throw std::runtime_error("checkpoint: not a state of this engine");
+    if (t != tag && t != tag_in_drop)
+      throw std::runtime_error("checkpoint: not a state of this engine");
     const auto saved = in.vector<char>();
     const auto ours = joined_names<Sim>();
     if (saved != ours)
@@ -113,6 +136,7 @@ struct SimulationState {
           "cannot continue that state",
           std::string_view(saved.data(), saved.size()),
           std::string_view(ours.data(), ours.size())));
+    return t;
   }
 
   template <class R, class Archive>

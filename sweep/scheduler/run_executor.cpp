@@ -50,7 +50,7 @@ class DropLoop {
       }
       const std::int64_t total = plan_.scene.drop.grains;
       std::int64_t saved = static_cast<std::int64_t>(drops_.size());
-      const GrowLimits limits{std::max<std::int64_t>(0, total - saved), stop_requested};
+      const GrowLimits limits{std::max<std::int64_t>(0, total - saved), stop_requested, true};
       grow_pile(*runner_, *measure_, limits, [&](const GrownDrop& grown) {
         drops_.push_back(grown.record);
         engine_s_ += grown.engine_s;
@@ -63,7 +63,8 @@ class DropLoop {
         }
       });
       if (static_cast<std::int64_t>(drops_.size()) < total) {
-        if (static_cast<std::int64_t>(drops_.size()) > saved) {
+        // A stop: the drop under way is checkpointed where it stands.
+        if (runner_->drop_under_way() || static_cast<std::int64_t>(drops_.size()) > saved) {
           save(wall_before + seconds_since(started));
         }
         outcome.kind = OutcomeKind::interrupted;
@@ -106,12 +107,18 @@ class DropLoop {
                                    "checkpoint: {}",
                                    plan_.id, e.what()));
     }
-    if (runner_->drops_done() != static_cast<std::int64_t>(checkpoint.drops.size())) {
+    // Inside a drop the engine counts the drop under way; the records do not yet.
+    const bool in_drop = runner_->drop_under_way();
+    if (runner_->drops_done() - (in_drop ? 1 : 0) !=
+            static_cast<std::int64_t>(checkpoint.drops.size()) ||
+        in_drop != checkpoint.centres_before.has_value()) {
       throw SceneError(plan_.scene.source, 0, "",
-                       fmt::format("checkpoint of run {} has {} drop records for {} drops",
-                                   plan_.id, checkpoint.drops.size(), runner_->drops_done()));
+                       fmt::format("checkpoint of run {} has {} drop records for {} drops{}",
+                                   plan_.id, checkpoint.drops.size(), runner_->drops_done(),
+                                   in_drop ? ", the last under way" : ""));
     }
     measure_->set_previous(checkpoint.previous);
+    if (checkpoint.centres_before) measure_->set_centres_before(*checkpoint.centres_before);
     drops_ = std::move(checkpoint.drops);
     engine_s_ += seconds_since(t0);
     sink_.drops_done(0, static_cast<std::int64_t>(drops_.size()));
@@ -119,7 +126,8 @@ class DropLoop {
   }
 
   void save(double wall_s) {
-    const RunCheckpoint checkpoint{runner_->checkpoint(), measure_->previous(), drops_, wall_s};
+    RunCheckpoint checkpoint{runner_->checkpoint(), measure_->previous(), drops_, wall_s, {}};
+    if (runner_->drop_under_way()) checkpoint.centres_before = measure_->centres_before();
     sink_.save_checkpoint(static_cast<std::int64_t>(drops_.size()), encode_checkpoint(checkpoint));
   }
 

@@ -1,5 +1,6 @@
 // One run from its plan (and its last checkpoint, if any) to its outcome: the drop loop with
-// measurement, checkpoints every K drops and on a stop request, and the requested snapshots.
+// measurement, checkpoints every K drops and on a stop request (then inside the drop under
+// way), and the requested snapshots.
 // Where checkpoints and snapshots go is the caller's (the store, or rank 0 over MPI).
 #pragma once
 
@@ -35,7 +36,7 @@ struct ExecutorOptions {
 enum class OutcomeKind {
   finished,     // all drops done: drops and results are filled
   failed,       // instability, bad scene or unusable checkpoint: reason is filled
-  interrupted,  // stop requested: the state is checkpointed (when a drop was done)
+  interrupted,  // stop requested: the state is checkpointed where it stood (if it moved)
 };
 
 struct RunOutcome {
@@ -47,7 +48,8 @@ struct RunOutcome {
   double engine_s = 0;  // this session: scene set-up, restore, drops and measurements
 };
 
-// `stop_requested` is polled between drop events; the current drop always completes.
+// `stop_requested` is polled between drop events and inside them (about every 10 ms): a stop
+// checkpoints the drop under way where it stands, and the resumed run continues it.
 RunOutcome execute_run(const sweep::RunPlan& plan, const ExecutorOptions& options,
                        std::optional<std::span<const std::byte>> checkpoint, RunSink& sink,
                        const std::function<bool()>& stop_requested);

@@ -24,7 +24,7 @@ extern "C" void on_stop_signal(int signal) {
   if (signals_received.fetch_add(1) == 0) {
     first_signal.store(signal);
     write_message(
-        "\nsandpile: stopping: finishing the current drop of each run and checkpointing "
+        "\nsandpile: stopping: checkpointing each run where it stands, inside its drop "
         "(signal again to exit at once)\n");
     return;
   }

@@ -1,6 +1,7 @@
-// SIGINT/SIGTERM for a sweep: the first asks every worker to finish its current drop,
-// checkpoint and stop; a second one exits at once (work since the last checkpoint is lost,
-// nothing committed is). Process-wide, so one StopSignal at a time.
+// SIGINT/SIGTERM for a sweep: the first asks every worker to checkpoint its run where it
+// stands, inside the drop under way, and stop (within about a second); a second one exits at
+// once (work since the last checkpoint is lost, nothing committed is). Process-wide, so one
+// StopSignal at a time.
 #pragma once
 
 #include <csignal>

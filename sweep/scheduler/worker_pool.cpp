@@ -90,7 +90,7 @@ SweepSummary run_sweep(const sweep::Study& study, const SchedulerOptions& option
         try {
           work(context, owner_id(fmt::format("w{}", k)));
         } catch (...) {
-          // Stops the others after their current drop, so one broken file does not leave
+          // Stops the others (they checkpoint where they stand), so one broken file does not leave
           // the rest of the pool running against it.
           errors[static_cast<std::size_t>(k)] = std::current_exception();
           StopSignal::request(SIGTERM);

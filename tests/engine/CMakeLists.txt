@@ -20,6 +20,7 @@ sandpile_add_test(test_engine
     parallel/test_split_contacts.cpp
     parallel/test_threads_same_bits.cpp
     parallel/test_worker_team.cpp
+    protocol/test_cut_drops.cpp
     protocol/test_determinism.cpp
     protocol/test_grow_pile.cpp
     protocol/test_guards.cpp

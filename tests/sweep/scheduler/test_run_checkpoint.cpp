@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstring>
 #include <limits>
 
 #include "sweep/scheduler/mpi_messages.hpp"
@@ -53,6 +54,25 @@ TEST(RunCheckpoint, RoundTripsEngineBytesPreviousRecordAndDrops) {
   ASSERT_EQ(back.drops.size(), c.drops.size());
   for (std::size_t k = 0; k < c.drops.size(); ++k) EXPECT_TRUE(same(back.drops[k], c.drops[k]));
   EXPECT_EQ(back.wall_s, 1.25);
+}
+
+// Between drops the blob is the one earlier builds wrote (and read); inside a drop it carries
+// the grain centres the drop's avalanche is counted against, read back exactly.
+TEST(RunCheckpoint, RoundTripsTheGrainCentresOfACheckpointInsideADrop) {
+  RunCheckpoint c;
+  c.drops = {record(1), record(2)};
+  const std::vector<std::byte> between = encode_checkpoint(c);
+  EXPECT_FALSE(decode_checkpoint(between).centres_before.has_value());
+  c.centres_before = GrainCentres{{5, {0.25, -0.0}}, {0, {1e-300, 3.5}}, {9, {-2, 7}}};
+  const std::vector<std::byte> inside = encode_checkpoint(c);
+  EXPECT_NE(std::memcmp(inside.data(), between.data(), 4), 0);  // its own tag
+  const RunCheckpoint back = decode_checkpoint(inside);
+  ASSERT_TRUE(back.centres_before.has_value());
+  EXPECT_EQ(*back.centres_before, *c.centres_before);
+  EXPECT_TRUE(std::signbit(back.centres_before->at(5).y()));
+  ASSERT_EQ(back.drops.size(), 2u);
+  std::vector<std::byte> truncated(inside.begin(), inside.end() - 8);
+  EXPECT_THROW(decode_checkpoint(truncated), std::runtime_error);
 }
 
 TEST(RunCheckpoint, RefusesTruncatedTrailingAndForeignBytes) {

@@ -7,6 +7,7 @@
 
 #include "memory_sink.hpp"
 #include "scheduler_test_support.hpp"
+#include "sweep/scheduler/run_checkpoint.hpp"
 #include "sweep/scheduler/run_executor.hpp"
 #include "sweep/study/study.hpp"
 
@@ -52,11 +53,11 @@ TEST(RunExecutor, StoppedAndResumedRunEqualsAnUninterruptedOne) {
   std::vector<std::int64_t> stopped_at;
   for (const std::int64_t stop_after : {3, 4, 1000}) {
     MemorySink sink;
-    std::int64_t done = 0;
     std::optional<std::span<const std::byte>> resume;
     if (!state.empty()) resume = state;
+    // Counted in drops made: the stop is asked inside the drops too.
     const RunOutcome part =
-        execute_run(plan, options, resume, sink, [&] { return done++ >= stop_after; });
+        execute_run(plan, options, resume, sink, [&] { return sink.new_drops >= stop_after; });
     if (part.kind == OutcomeKind::interrupted) {
       ASSERT_EQ(sink.checkpoints, 1);
       stopped_at.push_back(sink.checkpoint_drop);
@@ -75,6 +76,55 @@ TEST(RunExecutor, StoppedAndResumedRunEqualsAnUninterruptedOne) {
   EXPECT_EQ(stopped_at, (std::vector<std::int64_t>{3, 7}));
 }
 
+// Stopped inside its drops again and again (the third ask of each session says stop: the
+// first comes before the drop, the others from inside it every 10 ms), the run resumes each
+// drop where it stood and ends with the records of a run never stopped.
+TEST(RunExecutor, ARunStoppedInsideItsDropsAndResumedEqualsAnUninterruptedOne) {
+  std::string text = test::small_study_text("inside", "", 6);
+  const std::string cap = "max_time = 0.05";
+  text.replace(text.find(cap), cap.size(), "max_time = 0.2");  // drops of tens of ms
+  const sweep::Study study = sweep::load_study_text(text, "inside.toml");
+  const sweep::RunPlan& plan = study.runs.front();
+  const ExecutorOptions options{0, {4}};
+  MemorySink whole_sink;
+  const RunOutcome whole =
+      execute_run(plan, options, std::nullopt, whole_sink, [] { return false; });
+  ASSERT_EQ(whole.kind, OutcomeKind::finished) << whole.reason;
+
+  std::vector<std::byte> state;
+  std::map<std::int64_t, PileSnapshot> snapshots;
+  int sessions = 0, inside = 0;
+  for (; sessions < 200; ++sessions) {
+    MemorySink sink;
+    int asks = 0;
+    std::optional<std::span<const std::byte>> resume;
+    if (!state.empty()) resume = state;
+    const RunOutcome part = execute_run(plan, options, resume, sink, [&] { return ++asks >= 3; });
+    snapshots.insert(sink.snapshots.begin(), sink.snapshots.end());
+    if (part.kind == OutcomeKind::interrupted) {
+      if (sink.checkpoints == 0) continue;  // stopped before it moved: the state stands
+      state = sink.checkpoint;
+      const RunCheckpoint saved = decode_checkpoint(state);
+      EXPECT_EQ(static_cast<std::int64_t>(saved.drops.size()), sink.checkpoint_drop);
+      if (saved.centres_before) ++inside;
+      continue;
+    }
+    ASSERT_EQ(part.kind, OutcomeKind::finished) << part.reason;
+    expect_same_drops(part.drops, whole.drops);
+    ASSERT_EQ(part.results.size(), whole.results.size());
+    for (std::size_t k = 0; k < part.results.size(); ++k) {
+      EXPECT_EQ(std::memcmp(&part.results[k].value, &whole.results[k].value, sizeof(double)), 0)
+          << part.results[k].name;
+    }
+    ASSERT_EQ(snapshots.count(4), 1u);
+    EXPECT_EQ(snapshots.at(4).x_m, whole_sink.snapshots.at(4).x_m);
+    EXPECT_EQ(snapshots.at(4).vy_m_s, whole_sink.snapshots.at(4).vy_m_s);
+    break;
+  }
+  EXPECT_LT(sessions, 200) << "the run never ended";
+  EXPECT_GE(inside, 3) << sessions << " sessions";
+}
+
 TEST(RunExecutor, SnapshotAtARequestedDropEqualsTheUninterruptedOne) {
   const sweep::Study study = small_study();
   const sweep::RunPlan& plan = study.runs.back();
@@ -82,8 +132,7 @@ TEST(RunExecutor, SnapshotAtARequestedDropEqualsTheUninterruptedOne) {
   MemorySink whole_sink;
   execute_run(plan, options, std::nullopt, whole_sink, [] { return false; });
   MemorySink first;
-  std::int64_t polls = 0;
-  execute_run(plan, options, std::nullopt, first, [&] { return polls++ >= 2; });
+  execute_run(plan, options, std::nullopt, first, [&] { return first.new_drops >= 2; });
   ASSERT_EQ(first.checkpoint_drop, 2);
   MemorySink second;
   execute_run(plan, options, std::span<const std::byte>(first.checkpoint), second,
@@ -110,8 +159,8 @@ TEST(RunExecutor, UnstableRunEndsFailedWithTheInstabilityReason) {
 TEST(RunExecutor, DamagedCheckpointFailsTheRunInsteadOfResumingWrongly) {
   const sweep::Study study = small_study();
   MemorySink first;
-  std::int64_t polls = 0;
-  execute_run(study.runs.front(), {0, {}}, std::nullopt, first, [&] { return polls++ >= 2; });
+  execute_run(study.runs.front(), {0, {}}, std::nullopt, first,
+              [&] { return first.new_drops >= 2; });
   std::vector<std::byte> damaged(first.checkpoint.begin(), first.checkpoint.end() - 8);
   MemorySink second;
   const RunOutcome outcome =
