@@ -114,6 +114,15 @@ Heap stored_heap(const SleepingBenchOptions& o) {
   h.state = std::move(s.engine);
   auto probe = make_runner(h.scene);
   probe->restore(h.state);
+  // A run stopped inside a drop: the compared drops start from a heap at rest, so that drop is
+  // finished first, as the run would have finished it.
+  if (probe->drop_under_way()) {
+    fmt::print(stderr, "bench --sleeping-from: run {} was stopped inside drop {}; finishing it\n",
+               s.run_id.substr(0, 12), s.drops + 1);
+    probe->drop_one();
+    h.state = probe->checkpoint();
+    ++s.drops;
+  }
   // As on resume (run_executor.cpp): records and engine must agree on how many drops were made.
   if (probe->drops_done() != s.drops)
     throw std::runtime_error(

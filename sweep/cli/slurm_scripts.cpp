@@ -161,7 +161,7 @@ std::string merge_script(const SlurmLayout& layout, const SubmitJob& job) {
 std::string mpi_script(const SlurmLayout& layout, const SubmitJob& job) {
   SlurmResources resources = job.resources;
   resources.cpus_per_task = 1;  // one run per rank
-  // Without B: Slurm signals every rank; each finishes its current drop and checkpoints
+  // Without B: Slurm signals every rank; each checkpoints its run inside the drop
   // through rank 0, which owns the store.
   std::string text = fmt::format(
       "#!/bin/bash\n"

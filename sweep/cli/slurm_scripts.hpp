@@ -26,7 +26,7 @@ struct SubmitJob {
   std::string study_name;
   std::int64_t shards = 1;
   // Seconds before the time limit at which Slurm signals the batch shell, which asks sandpile
-  // to finish its current drops and checkpoint (Slurm may signal up to a minute earlier).
+  // to checkpoint each run inside its drop and stop (Slurm may signal up to a minute earlier).
   int stop_before_s = 300;
   bool requeue = false;  // a task stopped by its time limit puts itself back in the queue
   int mpi_tasks = 0;     // submit --mpi: ranks of the farm (rank 0 owns the store)

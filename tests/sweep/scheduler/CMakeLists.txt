@@ -7,6 +7,7 @@ sandpile_add_test(test_scheduler
     test_probe_executor.cpp
     test_sweep_process.cpp
     test_kill_resume.cpp
+    test_stop_inside_a_drop.cpp
     test_shard_mpi.cpp
     test_store_safety.cpp
     test_read_only_store.cpp

@@ -150,11 +150,13 @@ struct SigintStop : KillResume {
         result));
   }
 
-  // A run the stop left with a checkpoint, and its drops so far; an empty id when there is none.
+  // The run the stop left with the earliest checkpoint (a cut drop is not its last), and its
+  // drops so far; an empty id when there is none.
   std::pair<std::string, long> checkpointed_run() const {
-    const auto found = rows(db,
-                            "SELECT c.run_id, c.\"drop\" FROM checkpoints c JOIN runs r "
-                            "ON r.id = c.run_id WHERE r.status = 'pending' LIMIT 1");
+    const auto found =
+        rows(db,
+             "SELECT c.run_id, c.\"drop\" FROM checkpoints c JOIN runs r "
+             "ON r.id = c.run_id WHERE r.status = 'pending' ORDER BY c.\"drop\" LIMIT 1");
     if (found.size() != 1) return {"", 0};
     const std::string run = found.front().substr(0, found.front().find('|'));
     return {run, std::stol(found.front().substr(run.size() + 1))};
@@ -218,10 +220,10 @@ struct SigintStopWithSleeping : SigintStop {
 };
 
 // `bench --sleeping-from` continues the heap of an interrupted run from its checkpoint, with
-// the run's own scene: the compared drop with sleeping is the drop the uninterrupted run made
-// next. The store is only read.
+// the run's own scene (a drop the stop cut is finished first): the compared drop with sleeping
+// is the drop the uninterrupted run made next. The store is only read.
 TEST_F(SigintStopWithSleeping, BenchSleepingFromContinuesTheHeapOfTheCheckpoint) {
-  const auto [run, drops] = checkpointed_run();
+  const auto [run, checkpointed] = checkpointed_run();
   ASSERT_FALSE(run.empty()) << result.output;
   const auto before = file_bytes(db);
 
@@ -230,6 +232,9 @@ TEST_F(SigintStopWithSleeping, BenchSleepingFromContinuesTheHeapOfTheCheckpoint)
                                            dir);
   ASSERT_EQ(bench.exit_code, 0) << bench.output;
   const std::string& out = bench.output;
+  // A run stopped inside a drop has that drop finished first: the heap has one grain more.
+  const bool inside = out.find("was stopped inside drop") != std::string::npos;
+  const long drops = checkpointed + (inside ? 1 : 0);
   EXPECT_NE(out.find(fmt::format("\"grains\": {},", drops)), std::string::npos) << out;
   EXPECT_NE(out.find(fmt::format("\"disks\": {},", 5 * drops)), std::string::npos) << out;
   EXPECT_NE(out.find(fmt::format("\"from_run\": \"{}\"", run)), std::string::npos) << out;

@@ -1,6 +1,8 @@
 // `sandpile submit` against a real single-node Slurm cluster: the merged store of the job array
-// equals a single-process run; tasks stopped by their time limit checkpoint and finish when
-// submit runs again; a failed run is recorded failed and the merge still happens.
+// equals a single-process run; tasks stopped by their time limit checkpoint (inside a drop too)
+// and finish when submit runs again; a failed run is recorded failed and the merge still
+// happens.
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -208,6 +210,82 @@ TEST_F(Submit, TasksStoppedByTheirTimeLimitFinishWhenSubmittedAgain) {
   EXPECT_GE(submissions, 2);
   EXPECT_EQ(count(db, "SELECT count(*) FROM runs WHERE status = 'done'"), seeds);
   EXPECT_EQ(first_difference(contents(dir / "reference-long.sqlite"), contents(db)), "");
+}
+
+// One run of one drop longer than the time before Slurm's signal (20-29 s into the one-minute
+// limit, above): the signal comes inside the drop. The task checkpoints the drop where it stands
+// and exits 130 by itself (not TIMEOUT, the drop not lost); submitted again, the run continues
+// that drop and ends as the single-process run does, bit for bit.
+std::string long_drop_study_text(double dt_s) {
+  return fmt::format(R"(# one drop longer than the time before the signal
+[study]
+name = "onedrop"
+
+[scene]
+model = "composite"
+effects = ["gravity", "contact", "springs", "platform"]
+dt = {:.3e}
+
+[grain]
+L = 3e-3
+L_over_r = 4
+
+[drop]
+grains = 1
+height = 2e-3
+max_time = 0.05
+
+[sweep]
+seeds = {{ count = 1, base = 1 }}
+)",
+                     dt_s);
+}
+
+// The step that makes the drop of long_drop_study_text about `target` of one core, from one
+// drop of 500,000 steps timed.
+double dt_for(const TempDir& dir, std::chrono::seconds target) {
+  const double dt = 1e-7;
+  const auto study = write_file(dir / "calibrate-drop.toml", long_drop_study_text(dt));
+  const auto start = std::chrono::steady_clock::now();
+  const ProcessResult r =
+      run_sandpile({"run", study.string(), "--db", (dir / "calibrate-drop.sqlite").string(),
+                    "--threads", "1", "--force"},
+                   dir);
+  const std::chrono::duration<double> one = std::chrono::steady_clock::now() - start;
+  EXPECT_EQ(r.exit_code, cli::exit_code::ok) << r.output;
+  return std::clamp(dt * one.count() / static_cast<double>(target.count()), 1e-10, 1e-7);
+}
+
+TEST_F(Submit, ATaskSignalledInsideADropCheckpointsItAndTheRunEndsAsIfNeverStopped) {
+  const auto study =
+      write_file(dir / "onedrop.toml", long_drop_study_text(dt_for(dir, std::chrono::seconds(50))));
+  const auto db = dir / "results.sqlite";
+  std::thread single([&] { reference(study, 1); });
+  int stopped = 0;
+  int submissions = 0;
+  for (; submissions < 10; ++submissions) {
+    const std::string out = submit_and_wait({study.string(), "--db", db.string(), "--shards", "1",
+                                             "--time", "1", "--stop-before", "10"});
+    if (out.find("nothing to submit") != std::string::npos) break;
+    ASSERT_EQ(last_jobs.size(), 2u) << out;
+    for (const JobRecord& job : cluster->records(last_jobs)) {
+      if (job.id == last_jobs[1]) continue;
+      EXPECT_NE(job.state, "TIMEOUT") << job.id << "\n" << read_logs(dir / "results.slurm/logs");
+      if (job.exit_code != cli::exit_code::interrupted_by_sigint) {
+        EXPECT_EQ(job.exit_code, cli::exit_code::ok) << job.id;
+        continue;
+      }
+      ++stopped;
+      // The only drop had not ended: the checkpoint is the one taken inside it.
+      EXPECT_EQ(count(db, "SELECT count(*) FROM drops"), 0);
+      EXPECT_EQ(count(db, "SELECT count(*) FROM checkpoints WHERE \"drop\" = 0"), 1);
+    }
+  }
+  single.join();
+  EXPECT_GE(stopped, 1) << "no task was signalled inside its drop\n"
+                        << read_logs(dir / "results.slurm/logs");
+  EXPECT_EQ(count(db, "SELECT count(*) FROM runs WHERE status = 'done'"), 1);
+  EXPECT_EQ(first_difference(contents(dir / "reference-onedrop.sqlite"), contents(db)), "");
 }
 
 TEST_F(Submit, AFailedRunIsRecordedFailedAndTheMergeStillHappens) {
