@@ -258,7 +258,7 @@ double dt_for(const TempDir& dir, std::chrono::seconds target) {
 
 TEST_F(Submit, ATaskSignalledInsideADropCheckpointsItAndTheRunEndsAsIfNeverStopped) {
   const auto study =
-      write_file(dir / "onedrop.toml", long_drop_study_text(dt_for(dir, std::chrono::seconds(50))));
+      write_file(dir / "onedrop.toml", long_drop_study_text(dt_for(dir, std::chrono::seconds(60))));
   const auto db = dir / "results.sqlite";
   std::thread single([&] { reference(study, 1); });
   int stopped = 0;
