@@ -26,21 +26,21 @@ std::vector<Case> cases() {
   auto sleeping =
       test::composite_scene(effect_gravity | effect_platform | effect_sleeping, "verlet");
   // Grains that fall asleep and wake within the drops, a refresh, holds.
-  sleeping.sleep.sleep_speed_m_s = 2e-2;
-  sleeping.sleep.sleep_time_s = 1e-3;
-  sleeping.sleep.balance_fraction = 0.5;
-  sleeping.sleep.wake_all_every = 2;
+  params_of<Sleeping>(sleeping).sleep_speed_m_s = 2e-2;
+  params_of<Sleeping>(sleeping).sleep_time_s = 1e-3;
+  params_of<Sleeping>(sleeping).balance_fraction = 0.5;
+  params_of<Sleeping>(sleeping).wake_all_every = 2;
   out.push_back({"composite verlet with sleeping", sleeping});
   auto friction = test::disk_scene(effect_gravity | effect_platform | effect_friction);
   out.push_back({"round with friction", friction});
   // Drops that settle with sleepers: the settle checks' wakes (balance, refresh) inside them.
   auto round_sleeping = friction;
   round_sleeping.effects |= effect_sleeping;
-  round_sleeping.sleep = sleeping.sleep;
+  params_of<Sleeping>(round_sleeping) = params_of<Sleeping>(sleeping);
   out.push_back({"round with friction and sleeping", round_sleeping});
   auto finite = test::composite_scene(effect_gravity | effect_platform | effect_removal);
-  finite.platform.finite = true;
-  finite.platform.length_m = 0.01;  // grains fall off its ends
+  params_of<PlatformContact>(finite).finite = true;
+  params_of<PlatformContact>(finite).length_m = 0.01;  // grains fall off its ends
   out.push_back({"finite platform with removal", finite});
   for (auto& c : out) {
     c.scene.seed = 3;
