@@ -41,8 +41,8 @@ struct Walls {
     const WallParams& walls = params_of<Walls>(ctx.config);
     if (const ContactParams& contact = contact_params_of(ctx.config); !contact.is_default()) {
       with_contact_variant<typename Ctx::Laws>(contact, [&]<class V>() {
-        add_variant<V>(ctx.world, ctx.spins, ctx.config.material, walls, ctx.guard,
-                       ctx.disks, 0.5 * ctx.dt_s);
+        add_variant<V>(ctx.world, ctx.spins, ctx.config.material, walls, ctx.guard, ctx.disks,
+                       0.5 * ctx.dt_s);
       });
       return;
     }

@@ -16,9 +16,9 @@ namespace {
 using namespace std::chrono_literals;
 using Clock = std::chrono::steady_clock;
 
-// One run of 2 grains whose drops are 2.5 million steps each (dt of 20 ns, capped at 50 ms of
-// simulated time): a second or more apiece, so a signal a moment after the claim lands inside
-// the first drop.
+// One run of 2 grains whose drops are 10 million steps each (dt of 20 ns, capped at 0.2 s of
+// simulated time): seconds apiece on a free core, so a signal a moment after the claim lands
+// inside the first drop.
 std::string long_drop_study() {
   return R"(# drops far longer than the time a stop may take
 [study]
@@ -33,7 +33,7 @@ L_over_r = 4
 [drop]
 grains = 2
 height = 2e-3
-max_time = 0.05
+max_time = 0.2
 [sweep]
 seeds = { count = 1, base = 1 }
 )";
@@ -110,7 +110,9 @@ TEST_F(StopInsideADrop, ExitsWithinTwoSecondsAndTheResumedRunEqualsOneNeverStopp
   EXPECT_EQ(first_difference(contents(reference), contents(db)), "");
   EXPECT_EQ(count(db, "SELECT count(*) FROM drops"), 2);
   // The drops were the simulation's full length, as in the reference.
-  EXPECT_EQ(count(db, "SELECT sum(steps) FROM drops"), 5'000'000);
+  EXPECT_EQ(count(db, "SELECT sum(steps) FROM drops"),
+            count(reference, "SELECT sum(steps) FROM drops"));
+  EXPECT_GT(count(db, "SELECT sum(steps) FROM drops"), 19'000'000);
 }
 
 }  // namespace

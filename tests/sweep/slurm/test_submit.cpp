@@ -234,6 +234,7 @@ L_over_r = 4
 grains = 1
 height = 2e-3
 max_time = 0.05
+v_rest = 1e-12
 
 [sweep]
 seeds = {{ count = 1, base = 1 }}
@@ -258,7 +259,7 @@ double dt_for(const TempDir& dir, std::chrono::seconds target) {
 
 TEST_F(Submit, ATaskSignalledInsideADropCheckpointsItAndTheRunEndsAsIfNeverStopped) {
   const auto study =
-      write_file(dir / "onedrop.toml", long_drop_study_text(dt_for(dir, std::chrono::seconds(60))));
+      write_file(dir / "onedrop.toml", long_drop_study_text(dt_for(dir, std::chrono::seconds(90))));
   const auto db = dir / "results.sqlite";
   std::thread single([&] { reference(study, 1); });
   int stopped = 0;
