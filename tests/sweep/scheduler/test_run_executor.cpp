@@ -94,12 +94,16 @@ TEST(RunExecutor, ARunStoppedInsideItsDropsAndResumedEqualsAnUninterruptedOne) {
   std::vector<std::byte> state;
   std::map<std::int64_t, PileSnapshot> snapshots;
   int sessions = 0, inside = 0;
-  for (; sessions < 200; ++sessions) {
+  for (; sessions < 1000; ++sessions) {
     MemorySink sink;
     int asks = 0;
     std::optional<std::span<const std::byte>> resume;
     if (!state.empty()) resume = state;
-    const RunOutcome part = execute_run(plan, options, resume, sink, [&] { return ++asks >= 3; });
+    // The stop is asked every 10 ms inside a drop: sessions of ~30 ms at first, growing so that
+    // a slow build (the sanitizers) still ends the run.
+    const int asks_per_session = 3 + sessions / 10;
+    const RunOutcome part =
+        execute_run(plan, options, resume, sink, [&] { return ++asks >= asks_per_session; });
     snapshots.insert(sink.snapshots.begin(), sink.snapshots.end());
     if (part.kind == OutcomeKind::interrupted) {
       if (sink.checkpoints == 0) continue;  // stopped before it moved: the state stands
@@ -121,7 +125,7 @@ TEST(RunExecutor, ARunStoppedInsideItsDropsAndResumedEqualsAnUninterruptedOne) {
     EXPECT_EQ(snapshots.at(4).vy_m_s, whole_sink.snapshots.at(4).vy_m_s);
     break;
   }
-  EXPECT_LT(sessions, 200) << "the run never ended";
+  EXPECT_LT(sessions, 1000) << "the run never ended";
   EXPECT_GE(inside, 3) << sessions << " sessions";
 }
 
